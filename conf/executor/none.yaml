@@ -1,0 +1,2 @@
+# No executor: the run ends with the grasp pose.
+plugin: none

@@ -1,0 +1,48 @@
+"""Grasp pose and execution outcome (SPEC steps 9 and 10)."""
+from __future__ import annotations
+
+from typing import Any
+
+from .base import Artifact
+
+
+class GraspPose(Artifact):
+    """A top-down grasp on one node.
+
+    ``rotation_camera`` is the 3x3 rotation (row-major) of the gripper frame in the
+    camera frame: its z axis is the approach direction, its x axis the closing direction
+    (across the part), so the fingers close across the part's principal axis.
+    """
+
+    node_id: str
+    label: str | None = None
+    pixel: tuple[float, float]
+    position_camera_m: tuple[float, float, float]
+    rotation_camera: list[list[float]]
+    yaw_deg: float  # rotation of the part's principal axis about the approach axis
+    width_m: float  # opening needed: part width + margin
+    part_width_m: float
+    feasible: bool = True  # False when the part is wider than the gripper opens
+    position_world_m: tuple[float, float, float] | None = None
+    rotation_world: list[list[float]] | None = None
+    tried: list[dict[str, Any]] = []  # nodes tried before this one (fallback), with the reason
+    notes: list[str] = []
+
+    def result_fields(self) -> dict[str, Any]:
+        return {"grasp": self.model_dump()}
+
+
+class ExecutionOutcome(Artifact):
+    """What happened when a robot (real or simulated) tried the grasp."""
+
+    executor: str
+    attempted: bool
+    success: bool
+    lift_height_m: float = 0.0
+    touched_parts: list[str] = []  # ground-truth part names the fingers touched
+    reason: str = ""
+    artifacts: dict[str, str] = {}  # file names written into the run dir (frames, GIF)
+    details: dict[str, Any] = {}
+
+    def result_fields(self) -> dict[str, Any]:
+        return {"execution": self.model_dump()}

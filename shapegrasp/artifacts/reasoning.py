@@ -1,0 +1,32 @@
+"""What the reasoner concluded (SPEC step 8)."""
+from __future__ import annotations
+
+from typing import Any
+
+from .base import Artifact
+
+
+class PartReasoning(Artifact):
+    """Part labels and task scores per node, and the node chosen for the task.
+
+    ``ranking`` lists node ids from best to worst score (ties keep graph order), so a
+    planner can fall back to the next-best node.
+    """
+
+    labels: dict[str, str]
+    scores: dict[str, float]
+    ranking: list[str]
+    backend: str  # e.g. "offline", "openai/gpt-4"
+    ablations: dict[str, bool] = {}
+    notes: list[str] = []
+
+    @property
+    def selected_id(self) -> str:
+        return self.ranking[0]
+
+    def result_fields(self) -> dict[str, Any]:
+        return {"labels": dict(self.labels), "scores": dict(self.scores),
+                "ranking": list(self.ranking),
+                "reasoner": {"backend": self.backend, "ablations": dict(self.ablations),
+                             "notes": list(self.notes)},
+                "selected": {"id": self.selected_id, "label": self.labels.get(self.selected_id)}}

@@ -1,0 +1,72 @@
+"""The DAG runner: the order comes from what each stage reads and writes (a la Kedro)."""
+from __future__ import annotations
+
+import graphlib
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+from .errors import PipelineError
+from .stage import Stage
+
+
+@dataclass
+class PipelineRun:
+    """Everything a run produced: artifacts by name and wall time per stage slot."""
+
+    artifacts: dict[str, Any] = field(default_factory=dict)
+    timings_s: dict[str, float] = field(default_factory=dict)
+
+
+class Pipeline:
+    """Stages wired by artifact names. Wiring errors fail here, before any stage runs."""
+
+    def __init__(self, stages: dict[str, Stage]) -> None:
+        self.stages = dict(stages)
+        self.producer: dict[str, str] = {}
+        for slot, stage in self.stages.items():
+            for out in stage.outputs:
+                if out in self.producer:
+                    raise PipelineError(f"artifact '{out}' is produced by two stages: "
+                                        f"'{self.producer[out]}' and '{slot}'")
+                self.producer[out] = slot
+        self.depends: dict[str, set[str]] = {}
+        for slot, stage in self.stages.items():
+            deps = set()
+            for inp in stage.inputs:
+                if inp in self.producer:
+                    deps.add(self.producer[inp])
+                elif inp not in stage.optional_inputs:
+                    raise PipelineError(f"stage '{slot}' ({type(stage).__name__}) needs artifact "
+                                        f"'{inp}', which no selected stage produces")
+            self.depends[slot] = deps
+        sorter = graphlib.TopologicalSorter(self.depends)
+        try:
+            self.order = list(sorter.static_order())
+        except graphlib.CycleError as exc:
+            cycle = " -> ".join(exc.args[1])
+            raise PipelineError(f"the stages form a cycle: {cycle}") from None
+
+    def describe(self) -> str:
+        """The DAG as text: one line per stage, in run order, with what it reads and writes."""
+        lines = []
+        for slot in self.order:
+            st = self.stages[slot]
+            ins = [f"{i}{'?' if i in st.optional_inputs and i not in self.producer else ''}"
+                   for i in st.inputs]
+            lines.append(f"{slot:<14} {type(st).kind}/{st.plugin_name:<16} "
+                         f"[{', '.join(ins) or '-'}] -> [{', '.join(st.outputs)}]")
+        return "\n".join(lines)
+
+    def run(self) -> PipelineRun:
+        result = PipelineRun()
+        for slot in self.order:
+            stage = self.stages[slot]
+            kwargs = {name: result.artifacts.get(name) for name in stage.inputs}
+            t0 = time.perf_counter()
+            try:
+                returned = stage.run(**kwargs)
+            finally:
+                result.timings_s[slot] = round(time.perf_counter() - t0, 4)
+            result.artifacts.update(stage.collect_outputs(returned, slot))
+        return result

@@ -1,0 +1,1 @@
+"""Simulation: objects made of labelled parts, the SAPIEN scene, the Kinova Jaco."""
