@@ -1,0 +1,1 @@
+"""Built-in stage plugins, installed as `shapegrasp_plugins` (see setup.py)."""

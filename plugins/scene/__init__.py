@@ -1,0 +1,1 @@
+"""Built-in scene plugins: one module per plugin, named as it is registered."""
