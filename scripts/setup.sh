@@ -64,3 +64,8 @@ if [ ! -f "$stamp" ] || [ pyproject.toml -nt "$stamp" ]; then
 else
   echo "setup: .venv is up to date"
 fi
+
+if [ "${1:-}" != "--no-run" ]; then
+  echo "setup: running the bundled sample (python -m shapegrasp)"
+  .venv/bin/python -m shapegrasp
+fi

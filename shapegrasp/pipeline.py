@@ -6,8 +6,20 @@ import time
 from dataclasses import dataclass, field
 from typing import Any
 
-from .errors import PipelineError
+from pydantic import ValidationError
+
+from .errors import InputError, PipelineError
 from .stage import Stage
+
+
+def _tag(exc: BaseException, slot: str) -> BaseException:
+    """Remember which stage slot an exception came from (read by the CLI)."""
+    if not hasattr(exc, "stage_slot"):
+        try:
+            exc.stage_slot = slot  # type: ignore[attr-defined]
+        except AttributeError:  # pragma: no cover - exotic exception types
+            pass
+    return exc
 
 
 @dataclass
@@ -66,7 +78,14 @@ class Pipeline:
             t0 = time.perf_counter()
             try:
                 returned = stage.run(**kwargs)
+                result.artifacts.update(stage.collect_outputs(returned, slot))
+            except ValidationError as exc:
+                # An artifact's validator rejected what the stage built from its input.
+                err = exc.errors()[0]
+                msg = str(err.get("ctx", {}).get("error") or err.get("msg"))
+                raise _tag(InputError(msg.removeprefix("Value error, ")), slot) from None
+            except Exception as exc:
+                raise _tag(exc, slot)
             finally:
                 result.timings_s[slot] = round(time.perf_counter() - t0, 4)
-            result.artifacts.update(stage.collect_outputs(returned, slot))
         return result
