@@ -48,6 +48,7 @@ class ShapeGraph(Artifact):
     edges: list[ShapeEdge] = []
     object_attributes: list[str] = []
     metric: bool = False  # True when cm attributes come from depth
+    notes: list[str] = []  # e.g. parts of the decomposition that were skipped, and why
 
     def node(self, node_id: str) -> ShapeNode:
         for n in self.nodes:
@@ -61,4 +62,5 @@ class ShapeGraph(Artifact):
 
     def result_fields(self) -> dict[str, Any]:
         return {"nodes": [n.model_dump() for n in self.nodes],
-                "edges": [e.model_dump() for e in self.edges]}
+                "edges": [e.model_dump() for e in self.edges],
+                "graph": {"metric": self.metric, "notes": list(self.notes)}}

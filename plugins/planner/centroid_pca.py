@@ -1,0 +1,172 @@
+"""Grasp planner `centroid_pca`: top-down grasp at the part's centre, closing across its principal axis.
+
+Paper Sec. III-D, SPEC step 9. For the best-ranked node: the object points whose pixel lies
+in the node's outline -> robust centre and principal axis on the support plane -> a
+top-down grasp (approach along -n, into the table) whose fingers close across the axis,
+with the opening checked against the gripper.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from pydantic import Field
+
+from shapegrasp.artifacts import GraspPose, ObjectPoints, Observation, PartReasoning, ShapeGraph, ShapeNode
+from shapegrasp.errors import StageError
+from shapegrasp.registry import register
+from shapegrasp.shapes.metric import (SupportFrame, pixel_footprints, principal_extents, support_frame,
+                                     weighted_median)
+from shapegrasp.shapes.primitives import image_angle
+from shapegrasp.shapes.raster import pixels_inside, polygon_mask
+from shapegrasp.stages import GraspPlanner
+
+
+@dataclass
+class _Candidate:
+    node: ShapeNode
+    position: np.ndarray
+    rotation: np.ndarray
+    major: np.ndarray  # principal axis, camera frame
+    part_width: float
+    part_length: float
+    n_points: int
+
+
+@register("centroid_pca")
+class CentroidPCAPlanner(GraspPlanner):
+    """Top-down grasp on the highest-scoring node, from the node's own 3D points.
+
+    Position: the median of the part's points in the support plane (over the points within
+    ``top_band_cm`` of the part's top, so the sides a slanted camera sees do not pull it
+    aside), lifted to the part's top height (the ``top_quantile`` of the points' heights
+    above the plane): the grasp centre sits on the top surface, and the executor decides
+    how far below it to close. Without a support plane the image plane stands in for it
+    (approach along the optical axis). Axis: the principal component of all the part's
+    points projected on the plane; the gripper's x axis (closing) runs across it, its z axis
+    (approach) into the table, y = z x x. Opening = robust part width across the axis +
+    ``robot.grasp_margin_cm``. A part wider than ``robot.gripper_max_width_cm`` is not
+    feasible; with ``fallback_to_next`` the next node of the ranking is tried, and every
+    node passed over is listed in ``tried`` with its reason.
+    """
+
+    class Params(GraspPlanner.Params):
+        fallback_to_next: bool = Field(True, description=(
+            "when the best node cannot be grasped (too wide, no 3D points), try the next in the ranking"))
+        min_points: int = Field(10, ge=1, description="fewest valid 3D points a node needs to be grasped")
+        top_quantile: float = Field(0.9, gt=0, le=1.0, description=(
+            "quantile of the part's point heights above the plane taken as its top surface"))
+        top_band_cm: float = Field(1.5, ge=0, description=(
+            "points this close below the top (cm) give the in-plane centre; 0 = use all points"))
+        extent_trim: float = Field(0.02, ge=0, lt=0.5, description=(
+            "quantile trimmed at each end when measuring the part's width across its axis"))
+
+    def run(self, observation: Observation, graph: ShapeGraph, reasoning: PartReasoning,
+            object_points: ObjectPoints) -> GraspPose:
+        if not reasoning.ranking:
+            raise StageError("the reasoner ranked no nodes; nothing to grasp")
+        unknown = [n for n in reasoning.ranking if n not in graph.node_ids]
+        if unknown:
+            raise StageError(f"the ranking names node(s) {unknown} that are not in the graph "
+                             f"({', '.join(graph.node_ids)})")
+        robot = self.context.robot
+        max_w = robot.gripper_max_width_cm / 100.0
+        margin = robot.grasp_margin_cm / 100.0
+        frame = support_frame(object_points.support_plane)
+        order = reasoning.ranking if self.params.fallback_to_next else reasoning.ranking[:1]
+        tried: list[dict] = []
+        first_too_wide: _Candidate | None = None
+        for node_id in order:
+            node = graph.node(node_id)
+            label = reasoning.labels.get(node_id) or node.label
+            cand = self._candidate(node, observation, object_points, frame)
+            if cand is None:
+                reason = f"fewer than {self.params.min_points} valid 3D points inside the part"
+                if not self.params.fallback_to_next:
+                    raise StageError(f"node {node_id} ({label or node.shape}) has {reason}; "
+                                     "check the depth there, or set planner.fallback_to_next=true")
+                tried.append({"node_id": node_id, "label": label, "reason": reason})
+                continue
+            if cand.part_width > max_w:
+                reason = (f"part is {cand.part_width * 100:.1f} cm wide, the gripper opens "
+                          f"{robot.gripper_max_width_cm:.1f} cm")
+                if first_too_wide is None:
+                    first_too_wide = cand
+                if self.params.fallback_to_next:
+                    tried.append({"node_id": node_id, "label": label, "reason": reason,
+                                  "part_width_m": round(cand.part_width, 4)})
+                    continue
+                return self._pose(cand, label, observation, margin, max_w, feasible=False,
+                                  tried=tried, notes=[f"not feasible: {reason}"])
+            notes = []
+            if tried:
+                notes.append(f"fell back from {reasoning.ranking[0]} to {node_id} "
+                             f"(rank {reasoning.ranking.index(node_id) + 1}); see 'tried'")
+            return self._pose(cand, label, observation, margin, max_w, feasible=True, tried=tried, notes=notes)
+        if first_too_wide is None:
+            raise StageError(f"none of the nodes {order} has {self.params.min_points} or more valid 3D "
+                             "points; check the depth image and the point cloud")
+        cand = first_too_wide
+        label = reasoning.labels.get(cand.node.id) or cand.node.label
+        return self._pose(cand, label, observation, margin, max_w, feasible=False,
+                          tried=[t for t in tried if t["node_id"] != cand.node.id],
+                          notes=[f"not feasible: no ranked node fits the {robot.gripper_max_width_cm:.1f} cm "
+                                 f"gripper; returning the best-ranked measurable node {cand.node.id}"])
+
+    def _candidate(self, node: ShapeNode, observation: Observation, object_points: ObjectPoints,
+                   frame: SupportFrame) -> _Candidate | None:
+        pts = np.asarray(object_points.points, dtype=np.float64)
+        if len(pts) == 0:
+            return None
+        region = polygon_mask(node.polygon_px, observation.height, observation.width)
+        sel = pixels_inside(object_points.pixels, region) & np.isfinite(pts).all(axis=1) & (pts[:, 2] > 0)
+        pts = pts[sel]
+        if len(pts) < self.params.min_points:
+            return None
+        heights = frame.heights(pts)
+        top = float(np.quantile(heights, self.params.top_quantile))
+        coords = frame.coords(pts)
+        band = self.params.top_band_cm / 100.0
+        near_top = heights >= top - band if band > 0 else np.ones(len(pts), bool)
+        if near_top.sum() < self.params.min_points:
+            near_top = np.ones(len(pts), bool)
+        foot = pixel_footprints(pts, observation.intrinsics, frame.n)
+        # weighted by each pixel's footprint: a slanted view samples the far side more sparsely
+        centre2 = weighted_median(coords[near_top], foot[near_top])
+        cell = float(np.sqrt(np.median(foot)))
+        ext = principal_extents(coords, trim=self.params.extent_trim, cell=cell)
+        position = frame.lift(centre2, top)
+        major = ext.major[0] * frame.e1 + ext.major[1] * frame.e2
+        closing = ext.minor[0] * frame.e1 + ext.minor[1] * frame.e2
+        approach = -frame.n
+        if closing[0] < -1e-9 or (abs(closing[0]) <= 1e-9 and closing[1] < 0):
+            closing = -closing  # deterministic sign: closing axis points to +x (image right)
+        y_axis = np.cross(approach, closing)
+        rot = np.column_stack([closing, y_axis, approach])
+        return _Candidate(node=node, position=position, rotation=rot, major=major,
+                          part_width=ext.width, part_length=ext.length, n_points=int(len(pts)))
+
+    def _pose(self, cand: _Candidate, label: str | None, observation: Observation, margin: float,
+              max_w: float, *, feasible: bool, tried: list[dict], notes: list[str]) -> GraspPose:
+        width = cand.part_width + margin
+        if feasible and width > max_w:
+            notes = notes + [f"opening capped at the gripper's {max_w * 100:.1f} cm: the part "
+                             f"({cand.part_width * 100:.1f} cm) leaves less than the "
+                             f"{margin * 100:.1f} cm margin"]
+            width = max_w
+        intr = observation.intrinsics
+        pixel = intr.project(cand.position[None])[0]
+        tip = intr.project((cand.position + cand.major * 0.01)[None])[0]
+        yaw = image_angle(*(tip - pixel))
+        pos_w = rot_w = None
+        if observation.camera_to_world is not None:
+            t = np.asarray(observation.camera_to_world, dtype=np.float64)
+            pos_w = tuple(float(x) for x in t[:3, :3] @ cand.position + t[:3, 3])
+            rot_w = (t[:3, :3] @ cand.rotation).tolist()
+        notes = notes + [f"{cand.n_points} points; part {cand.part_length * 100:.1f} cm long, "
+                         f"{cand.part_width * 100:.1f} cm wide"]
+        return GraspPose(node_id=cand.node.id, label=label, pixel=(float(pixel[0]), float(pixel[1])),
+                         position_camera_m=tuple(float(x) for x in cand.position),
+                         rotation_camera=cand.rotation.tolist(), yaw_deg=round(yaw, 3), width_m=float(width),
+                         part_width_m=float(cand.part_width), feasible=feasible, position_world_m=pos_w,
+                         rotation_world=rot_w, tried=tried, notes=notes)
