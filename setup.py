@@ -12,6 +12,6 @@ packages += ["shapegrasp_plugins"] + [f"shapegrasp_plugins.{p}" for p in find_pa
 setup(
     packages=packages,
     package_dir={"shapegrasp_plugins": "plugins"},
-    package_data={"shapegrasp": ["data/**/*", "prompts/*", "bench/data/*"]},
+    package_data={"shapegrasp": ["data/**/*", "prompts/*", "reasoning/*.yaml", "objects/data/*", "bench/data/*", "sim/assets/**/*"]},
     include_package_data=True,
 )

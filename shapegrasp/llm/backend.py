@@ -18,6 +18,7 @@ class LLMReply(BaseModel):
     completion_tokens: int | None = None
     attempts: int = 1  # transport-level tries (rate limits, timeouts, server errors)
     cached: bool = False
+    structured_mode: str | None = None  # provider JSON mode used for this call, if any
 
 
 class LLMBackend(Plugin):
@@ -25,6 +26,9 @@ class LLMBackend(Plugin):
 
     ``response_schema`` (a JSON schema) asks for a structured JSON reply where the provider
     supports it; callers still validate the reply themselves.
+
+    A backend that holds a secret (an API key) returns it from ``secret_values`` so that
+    whatever the run writes (transcript, error messages) can be scrubbed of it.
     """
 
     kind: ClassVar[str] = "llm"
@@ -36,3 +40,20 @@ class LLMBackend(Plugin):
     @property
     def model_name(self) -> str:
         return self.plugin_name
+
+    def secret_values(self) -> list[str]:
+        """Strings that must never be written anywhere (API keys); none by default."""
+        return []
+
+    def describe(self) -> dict[str, Any]:
+        """Non-secret settings for the transcript (plugin, model, sampling parameters)."""
+        params = self.params.model_dump() if self.params is not None else {}
+        return {"plugin": self.plugin_name, "model": self.model_name, **params}
+
+
+def redact(text: str, secrets: list[str]) -> str:
+    """``text`` with every secret (of 4+ characters) replaced by ``***``."""
+    for s in secrets:
+        if s and len(s) >= 4:
+            text = text.replace(s, "***")
+    return text

@@ -1,0 +1,113 @@
+"""The paper's reasoner: four prompts in one conversation with the configured ``llm``."""
+from __future__ import annotations
+
+from pydantic import Field, model_validator
+
+from shapegrasp.artifacts import Observation, PartReasoning, ShapeGraph
+from shapegrasp.errors import InputError
+from shapegrasp.llm.transcript import Transcript
+from shapegrasp.reasoning.chain import ChainSettings, ReasoningChain
+from shapegrasp.reasoning.prompts import PromptSet
+from shapegrasp.registry import register
+from shapegrasp.shapes.prompt_text import render_graph_text
+from shapegrasp.stages import Reasoner
+
+TRANSCRIPT_NAME = "llm_transcript.json"
+
+
+@register("four_stage")
+class FourStageReasoner(Reasoner):
+    """Part identification then task-oriented scoring, validated TypeChat-style (Sec. III-C).
+
+    Ablations (paper Table III): ``part_identification=false`` skips stages 1-2 (labels are
+    then empty), ``task_reasoning=false`` skips stage 3, ``use_object_name=false`` says "an
+    object" instead of the name.
+    """
+
+    class Params(Reasoner.Params):
+        part_identification: bool = Field(True, description="stages 1-2: name the part each node is")
+        task_reasoning: bool = Field(True, description="stage 3: free-form task reasoning before scoring")
+        use_object_name: bool = Field(True, description="give the object's name (false: 'an object')")
+        score_min: float = Field(0.0, description="lowest task score the LLM may give")
+        score_max: float = Field(10.0, description="highest task score the LLM may give")
+        max_repairs: int = Field(2, ge=0, description="re-asks after an invalid structured reply")
+        tell_gripper_width: bool | None = Field(None, description="put the gripper's max width in the "
+                                                "task prompt; null: follow robot.tell_llm_gripper_width")
+        gripper_max_width_cm: float | None = Field(None, gt=0, description="width to tell; null: "
+                                                   "robot.gripper_max_width_cm")
+        include_width: bool | None = Field(None, description="per-node width in the graph text; "
+                                           "null: only when the gripper width is told")
+        prompts_dir: str | None = Field(None, description="folder of prompt templates replacing "
+                                        "the built-in ones (shapegrasp/prompts)")
+
+        @model_validator(mode="after")
+        def _range(self) -> "FourStageReasoner.Params":
+            if self.score_max <= self.score_min:
+                raise ValueError(f"score_max ({self.score_max}) must exceed score_min ({self.score_min})")
+            return self
+
+    def run(self, observation: Observation, graph: ShapeGraph) -> PartReasoning:
+        p = self.params
+        if not graph.nodes:
+            raise InputError("the shape graph has no nodes: the decomposition found no parts to reason about")
+        robot = self.context.robot
+        tell = robot.tell_llm_gripper_width if p.tell_gripper_width is None else p.tell_gripper_width
+        width = (p.gripper_max_width_cm or robot.gripper_max_width_cm) if tell else None
+        include_width = tell if p.include_width is None else p.include_width
+        attributes = _unique([*observation.object_attributes, *graph.object_attributes])
+        prompts = PromptSet(p.prompts_dir)
+        backend = self.context.build_component("llm")
+        ablations = {"part_identification": p.part_identification, "task_reasoning": p.task_reasoning,
+                     "use_object_name": p.use_object_name, "gripper_width_in_prompt": width is not None}
+        transcript = Transcript(
+            self.context.run_dir / TRANSCRIPT_NAME, secrets=backend.secret_values(),
+            meta={"backend": backend.describe(), "reasoner": p.model_dump(), "ablations": ablations,
+                  "object": observation.object_name, "task": observation.task,
+                  "prompt_templates": {k: str(v) for k, v in prompts.sources.items()}})
+        settings = ChainSettings(part_identification=p.part_identification, task_reasoning=p.task_reasoning,
+                                 use_object_name=p.use_object_name, score_min=p.score_min,
+                                 score_max=p.score_max, max_repairs=p.max_repairs,
+                                 gripper_width_cm=width, attributes=attributes)
+        chain = ReasoningChain(backend, prompts, transcript, settings)
+        try:
+            result = chain.run(observation.object_name, observation.task,
+                               render_graph_text(graph, include_width=include_width), graph.node_ids)
+        except Exception as exc:
+            transcript.outcome = {"ok": False, "error": str(exc)}
+            raise
+        else:
+            transcript.outcome = {"ok": True, "labels": result.labels, "scores": result.scores}
+        finally:
+            transcript.write()
+
+        ids = graph.node_ids
+        notes: list[str] = []
+        if result.labels is None:
+            labels = {nid: "" for nid in ids}
+            notes.append("part identification skipped (ablation): labels are empty")
+        else:
+            labels = dict(result.labels)
+        if not p.task_reasoning:
+            notes.append("task reasoning skipped (ablation): scores asked directly")
+        if not p.use_object_name:
+            notes.append("object name withheld from the LLM (ablation)")
+        if width is not None:
+            notes.append(f"gripper max width {width:g} cm given to the LLM")
+        if attributes:
+            notes.append(f"object attributes in the prompt: {', '.join(attributes)}")
+        if result.repairs:
+            notes.append(f"{result.repairs} structured repl{'y' if result.repairs == 1 else 'ies'} "
+                         f"repaired by re-asking with the validation error")
+        order = {nid: i for i, nid in enumerate(ids)}
+        ranking = sorted(ids, key=lambda nid: (-result.scores[nid], order[nid]))
+        return PartReasoning(labels=labels, scores=dict(result.scores), ranking=ranking,
+                             backend=backend.model_name, ablations=ablations, notes=notes)
+
+
+def _unique(items: list[str]) -> list[str]:
+    out: list[str] = []
+    for it in items:
+        it = str(it).strip()
+        if it and it.lower() not in (o.lower() for o in out):
+            out.append(it)
+    return out

@@ -1,0 +1,99 @@
+"""Geometric features of the graph's nodes that commonsense part knowledge is matched against.
+
+Everything is computed from what the graph text states: shape, aspect ratio, angle,
+centroid, area (px, and cm where given), width/length (cm where given) and contacts.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .prompt_parse import NodeFacts
+
+
+@dataclass
+class NodeGeometry:
+    """Derived, scale-free features of one node."""
+
+    id: str
+    shape: str
+    color: str
+    rel_area: float  # share of the object's area
+    elongation: float  # aspect ratio >= 1
+    width_rel: float  # width / widest node's width (1 = widest)
+    position: float  # 0..1 along the object's main axis
+    endness: float  # 1 at either end of the object, 0 in the middle
+    lateral: float  # offset from the main axis / object length
+    across: float  # 1 when its long side is perpendicular to the main axis, 0 along it
+    degree: int
+    neighbours: list[str]
+    width_cm: float | None
+    length_cm: float | None
+    size_rank: int  # 0 = largest node
+
+
+def _dims_px(n: NodeFacts) -> tuple[float, float]:
+    """(length, width) in px from area and aspect ratio, for the node's primitive."""
+    a, r = max(n.area_px, 1e-6), max(n.aspect_ratio, 1.0)
+    k = {"rectangle": 1.0, "ellipse": math.pi / 4, "circle": math.pi / 4, "triangle": 0.5}.get(n.shape, 1.0)
+    w = math.sqrt(a / (k * r))
+    return r * w, w
+
+
+def analyse(nodes: list[NodeFacts], edges: list[tuple[str, str, float]]) -> tuple[list[NodeGeometry], np.ndarray]:
+    """Features of every node and the object's main axis (unit vector in image u, v)."""
+    if not nodes:
+        return [], np.array([1.0, 0.0])
+    use_cm = all(n.area_cm2 is not None for n in nodes)
+    areas = np.array([(n.area_cm2 if use_cm else n.area_px) or 0.0 for n in nodes], dtype=float)
+    areas = np.maximum(areas, 1e-9)
+    total = float(areas.sum())
+    px_area = np.maximum(np.array([n.area_px for n in nodes], dtype=float), 1e-9)
+    cents = np.array([n.centroid for n in nodes], dtype=float)
+    dims = [_dims_px(n) for n in nodes]
+    dirs = [np.array([math.cos(math.radians(n.angle_deg)), math.sin(math.radians(n.angle_deg))])
+            for n in nodes]
+    mean = (cents * px_area[:, None]).sum(0) / px_area.sum()
+    cov = np.zeros((2, 2))
+    for c, (L, W), d, a in zip(cents, dims, dirs, px_area):
+        perp = np.array([-d[1], d[0]])
+        inner = (L * L / 12.0) * np.outer(d, d) + (W * W / 12.0) * np.outer(perp, perp)
+        off = c - mean
+        cov += a * (np.outer(off, off) + inner)
+    evals, evecs = np.linalg.eigh(cov)
+    axis = evecs[:, int(np.argmax(evals))]
+    if axis[0] < 0 or (abs(axis[0]) < 1e-9 and axis[1] < 0):
+        axis = -axis  # deterministic sign: pointing right (or down)
+    normal = np.array([-axis[1], axis[0]])
+    lo, hi = math.inf, -math.inf
+    for c, (L, W), d in zip(cents, dims, dirs):
+        half = 0.5 * (abs(float(d @ axis)) * L + math.sqrt(max(0.0, 1 - float(d @ axis) ** 2)) * W)
+        p = float((c - mean) @ axis)
+        lo, hi = min(lo, p - half), max(hi, p + half)
+    span = max(hi - lo, 1e-6)
+    widths = []
+    for n, (L, W) in zip(nodes, dims):
+        widths.append(n.width_cm if n.width_cm is not None and all(m.width_cm is not None for m in nodes) else W)
+    wmax = max(widths) or 1.0
+    neigh: dict[str, list[str]] = {n.id: [] for n in nodes}
+    for a, b, _ in edges:
+        if a in neigh and b in neigh and b not in neigh[a]:
+            neigh[a].append(b)
+            neigh[b].append(a)
+    order = sorted(range(len(nodes)), key=lambda i: (-areas[i], i))
+    rank = {i: r for r, i in enumerate(order)}
+    out = []
+    for i, n in enumerate(nodes):
+        pos = (float((cents[i] - mean) @ axis) - lo) / span
+        pos = min(1.0, max(0.0, pos))
+        cosang = abs(float(dirs[i] @ axis))
+        across = (1.0 - cosang) if n.aspect_ratio >= 1.3 else 0.5
+        out.append(NodeGeometry(
+            id=n.id, shape=n.shape, color=n.color, rel_area=float(areas[i] / total),
+            elongation=max(1.0, n.aspect_ratio), width_rel=float(widths[i] / wmax), position=pos,
+            endness=abs(pos - 0.5) * 2.0, lateral=abs(float((cents[i] - mean) @ normal)) / span,
+            across=across, degree=len(neigh[n.id]), neighbours=neigh[n.id],
+            width_cm=n.width_cm, length_cm=n.length_cm, size_rank=rank[i]))
+    return out, axis
