@@ -1,0 +1,52 @@
+"""segmenter=depth_plane: weight-free default. Removes the support plane (RANSAC on depth),
+keeps the colour/depth-coherent region holding the in-points, refines its edges on colour."""
+from __future__ import annotations
+
+from pydantic import Field
+
+from shapegrasp.artifacts import ObjectMask, Observation
+from shapegrasp.perception.given_mask import given_mask
+from shapegrasp.perception.depth_segment import SegmentSettings, segment_by_depth_plane
+from shapegrasp.registry import register
+from shapegrasp.stages import Segmenter
+
+
+@register("depth_plane")
+class DepthPlaneSegmenter(Segmenter):
+    """Support-plane removal + region holding the in-points. With no valid depth it falls
+    back to colour-only region growing and says so in the mask notes. A mask given with the
+    observation (scene.mask or a simulator) is used as is when ``use_given_mask`` is true."""
+
+    class Params(Segmenter.Params):
+        use_given_mask: bool = Field(True, description="use the observation's given mask (method 'given') "
+                                     "instead of segmenting")
+        plane_threshold_m: float = Field(0.008, gt=0, description="RANSAC inlier distance to the support plane, m")
+        min_plane_fraction: float = Field(0.3, ge=0, le=1, description="least share of valid pixels on the "
+                                          "plane for it to count as the support surface")
+        min_height_m: float = Field(0.01, ge=0, description="pixels higher than this above the plane are object candidates")
+        depth_step_m: float = Field(0.015, gt=0, description="height jump between neighbours that separates surfaces, m")
+        colour_tol: float = Field(10.0, gt=0, description="colour difference that separates regions "
+                                  "(lightness x colour_l_weight, chromaticity x 150)")
+        colour_l_weight: float = Field(0.5, ge=0, description="weight of lightness in colour differences "
+                                       "(<1 tolerates shading)")
+        small_segment_px: int = Field(12, ge=0, description="regions with at most this many core pixels are specks")
+        max_hole_px: int = Field(40, ge=0, description="enclosed holes up to this area are always filled")
+        seed_radius_px: int = Field(6, ge=0, description="an in-point off every region snaps to one within this radius")
+        grow_invalid_iters: int = Field(4, ge=0, description="px the mask may grow over edges / no-depth pixels "
+                                        "coloured like the object")
+        min_valid_depth_fraction: float = Field(0.05, ge=0, le=1, description="below this share of valid depth "
+                                                "pixels, segment on colour only")
+        min_area_px: int = Field(50, ge=1, description="a smaller mask is an error")
+        max_area_fraction: float = Field(0.6, gt=0, le=1, description="a mask covering more of the image is an "
+                                         "error (leaked into the background)")
+
+    def run(self, observation: Observation) -> ObjectMask:
+        p = self.params
+        if p.use_given_mask and observation.given_mask is not None:
+            result = given_mask(observation, radius=p.seed_radius_px, min_area_px=p.min_area_px)
+        else:
+            settings = SegmentSettings(**p.model_dump(exclude={"use_given_mask"}), seed=self.context.seed)
+            res = segment_by_depth_plane(observation.rgb, observation.depth, observation.intrinsics,
+                                         list(observation.in_points), settings)
+            result = ObjectMask(mask=res.mask, method=res.method, notes=res.notes)
+        return result

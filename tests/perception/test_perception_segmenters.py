@@ -1,0 +1,155 @@
+"""Segmenters: depth_plane on the sample and a cluttered frame, the given-mask paths, and
+every bad input as its own test."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from perception_frames import iou
+
+from shapegrasp.artifacts import Observation
+from shapegrasp.errors import InputError
+from shapegrasp.io import make_observation
+from shapegrasp_plugins.segmenter.depth_plane import DepthPlaneSegmenter
+from shapegrasp_plugins.segmenter.mask import GivenMaskSegmenter
+
+
+def obs_of(frame, in_points, **kw) -> Observation:
+    fields = dict(rgb=frame.rgb, depth=frame.depth, intrinsics=frame.intrinsics,
+                  in_points=[tuple(p) for p in in_points], object_name="hammer", task="hand over")
+    fields.update(kw)
+    return make_observation(**fields)
+
+
+def segment(ctx, obs, cls=DepthPlaneSegmenter, **params):
+    return cls(cls.Params(**params), ctx).run(observation=obs)
+
+
+def test_sample_segmentation_matches_ground_truth(ctx, hammer):
+    frame, request = hammer
+    m = segment(ctx, obs_of(frame, request["in_points"]))
+    assert m.method == "depth_plane"
+    assert iou(m.mask, frame.mask(1)) >= 0.9
+    assert any("support plane removed" in n for n in m.notes)
+
+
+def test_bundled_sample_segmentation(ctx):
+    from shapegrasp_plugins.scene.sample import SampleScene
+
+    obs = SampleScene(SampleScene.Params(), ctx).run()
+    m = segment(ctx, obs)
+    assert iou(m.mask, obs.ground_truth.part_ids > 0) >= 0.9
+
+
+def test_cluttered_frame_touching_object_is_cut_off(ctx, clutter):
+    frame, request = clutter
+    m = segment(ctx, obs_of(frame, request["in_points"]))
+    target, touching = frame.mask(1), frame.mask(2)
+    assert iou(m.mask, target) >= 0.9
+    assert (m.mask & touching).sum() < 0.05 * touching.sum()
+    assert any("cut off" in n for n in m.notes)
+    assert any("other region" in n for n in m.notes)  # the mug, ball, book were left out
+    for other in (3, 4, 5):
+        assert not (m.mask & frame.mask(other)).any()
+
+
+@pytest.mark.parametrize("seed", [2, 7])
+def test_cluttered_frame_other_noise_seeds(ctx, seed):
+    from shapegrasp.perception.synthetic import cluttered_frame
+
+    frame, request = cluttered_frame(seed=seed)
+    m = segment(ctx, obs_of(frame, request["in_points"]))
+    assert iou(m.mask, frame.mask(1)) >= 0.9
+
+
+def test_one_in_point_keeps_only_its_coloured_part_and_says_so(ctx, hammer):
+    frame, request = hammer
+    m = segment(ctx, obs_of(frame, request["in_points"][:1]))
+    handle = frame.part_ids == 1
+    assert iou(m.mask, handle) >= 0.85
+    assert any("put an in-point on each part" in n for n in m.notes)
+
+
+def test_in_point_on_background_is_an_error(ctx, hammer):
+    frame, _ = hammer
+    with pytest.raises(InputError, match=r"in-point \[20, 20\] is on the support plane \(background\)") as e:
+        segment(ctx, obs_of(frame, [[20, 20]]))
+    assert "\n" not in str(e.value)
+
+
+def test_in_point_off_image_is_rejected_by_the_observation(hammer):
+    frame, _ = hammer
+    with pytest.raises(InputError, match=r"in-point \[320, 5\] is off the image \(320x240 pixels\)"):
+        obs_of(frame, [[320, 5]])
+    with pytest.raises(InputError, match="no in-points given"):
+        obs_of(frame, [])
+
+
+def test_tiny_mask_is_an_error(ctx, hammer):
+    frame, request = hammer
+    with pytest.raises(InputError, match=r"only \d+ px \(< min_area_px=100000\)"):
+        segment(ctx, obs_of(frame, request["in_points"]), min_area_px=100000)
+
+
+def test_all_depth_invalid_falls_back_to_colour_and_says_so(ctx, hammer):
+    frame, request = hammer
+    obs = obs_of(frame, request["in_points"], depth=np.full(frame.depth.shape, np.nan, np.float32))
+    m = segment(ctx, obs)
+    assert m.method == "depth_plane/colour_only"
+    assert any("no valid depth" in n and "3D branch will be unavailable" in n for n in m.notes)
+    assert iou(m.mask, frame.mask(1)) >= 0.8
+
+
+def test_nan_depth_on_part_of_the_object_is_still_segmented(ctx, hammer):
+    frame, request = hammer
+    depth = frame.depth.copy()
+    ys, xs = np.nonzero(frame.mask(1))
+    depth[ys[::3], xs[::3]] = np.nan  # every third object pixel reads nothing
+    m = segment(ctx, obs_of(frame, request["in_points"], depth=depth))
+    assert iou(m.mask, frame.mask(1)) >= 0.9
+
+
+def test_given_mask_is_used_when_asked(ctx, hammer):
+    frame, request = hammer
+    given = frame.mask(1).copy()
+    m = segment(ctx, obs_of(frame, request["in_points"], given_mask=given))
+    assert m.method == "given" and np.array_equal(m.mask, given)
+    m = segment(ctx, obs_of(frame, request["in_points"], given_mask=given), use_given_mask=False)
+    assert m.method == "depth_plane"
+
+
+def test_mask_segmenter_keeps_the_blob_with_the_in_points(ctx, hammer):
+    frame, request = hammer
+    given = frame.mask(1).copy()
+    given[200:220, 20:60] = True  # a second, unrelated blob
+    m = segment(ctx, obs_of(frame, request["in_points"], given_mask=given), GivenMaskSegmenter)
+    assert np.array_equal(m.mask, frame.mask(1))
+    assert any("2 separate blobs" in n and "dropped 1" in n for n in m.notes)
+    m = segment(ctx, obs_of(frame, request["in_points"], given_mask=given), GivenMaskSegmenter, keep_all_blobs=True)
+    assert m.mask.sum() == given.sum()
+
+
+def test_mask_segmenter_without_mask_is_an_error(ctx, hammer):
+    frame, request = hammer
+    with pytest.raises(InputError, match="no mask was given"):
+        segment(ctx, obs_of(frame, request["in_points"]), GivenMaskSegmenter)
+
+
+def test_empty_given_mask_is_an_error(ctx, hammer):
+    frame, request = hammer
+    empty = np.zeros(frame.depth.shape, bool)
+    with pytest.raises(InputError, match="given mask is empty"):
+        segment(ctx, obs_of(frame, request["in_points"], given_mask=empty), GivenMaskSegmenter)
+
+
+def test_in_points_off_the_given_mask_is_an_error(ctx, hammer):
+    frame, _ = hammer
+    with pytest.raises(InputError, match=r"in-point\(s\) \[20, 20\] are not on the given mask"):
+        segment(ctx, obs_of(frame, [[20, 20]], given_mask=frame.mask(1)), GivenMaskSegmenter)
+
+
+def test_mask_size_mismatch_is_rejected(hammer):
+    frame, request = hammer
+    with pytest.raises(InputError, match="size mismatch: rgb is 320x240 but given_mask is 100x50"):
+        obs_of(frame, request["in_points"], given_mask=np.ones((50, 100), bool))
+    with pytest.raises(InputError, match="size mismatch: rgb is 320x240 but depth is 160x120"):
+        obs_of(frame, request["in_points"], depth=np.ones((120, 160), np.float32))
