@@ -22,6 +22,11 @@
 #
 # Values are general commonsense about these kinds of objects, not measurements of any
 # particular item.
+#
+# Hand-over convention (as in the paper's hand-over examples): the robot holds the part made
+# for a hand (the handle), keeping blades, tips and hot parts pointed away from both the robot
+# and the person; a HOT drink is the exception: it is held by its body so that the person can
+# take the handle.
 
 task_types:          # phrase -> task type; the longest phrase found in the task wins
   handover: [hand over, hand it over, handover, hand-over, hand to, give, pass, offer, deliver, present]
@@ -35,12 +40,12 @@ task_types:          # phrase -> task type; the longest phrase found in the task
 
 role_defaults:       # suitability by role when a category gives no table for the task type
   use:      {grip: 10, body: 5, function: 1, other: 4}
-  handover: {grip: 4, body: 7, function: 8, other: 5}
+  handover: {grip: 9, body: 7, function: 3, other: 5}
   pickup:   {grip: 9, body: 8, function: 4, other: 5}
   clean:    {grip: 9, body: 5, function: 2, other: 4}
 
 hazard_caps:         # the most a part with this hazard may score, per task type
-  sharp:    {use: 1, pickup: 2, clean: 2}
+  sharp:    {use: 1, pickup: 2, clean: 2, handover: 1}
   hot:      {use: 0, pickup: 0, clean: 0, handover: 0}
   fragile:  {use: 3, pickup: 4, clean: 4, handover: 4}
   delicate: {use: 2, pickup: 3, clean: 3, handover: 3}
@@ -57,7 +62,7 @@ categories:
              why: "the heavy striking end across the shaft"}
     tasks:
       use: {handle: 10, head: 1}
-      handover: {head: 9, handle: 3}
+      handover: {handle: 9, head: 3}
       pickup: {handle: 9, head: 6}
       clean: {handle: 8, head: 4}
 
@@ -71,7 +76,7 @@ categories:
               colors: [silver, gray, white, black], why: "the thin metal shaft ending in the tip"}
     tasks:
       use: {handle: 10, shaft: 1}
-      handover: {shaft: 8, handle: 4}
+      handover: {handle: 9, shaft: 3}
       pickup: {handle: 9, shaft: 5}
       clean: {handle: 8, shaft: 3}
 
@@ -101,7 +106,7 @@ categories:
              why: "the metal cutting jaws at the pivot"}
     tasks:
       use: {handle: 10, jaws: 0}
-      handover: {jaws: 8, handle: 4}
+      handover: {handle: 9, jaws: 2}
       pickup: {handle: 9, jaws: 4}
       clean: {handle: 8, jaws: 3}
 
@@ -132,7 +137,7 @@ categories:
                shapes: [rectangle, ellipse], why: "the handle made for the hand"}
     tasks:
       use: {handle: 10, blade: 0}
-      handover: {blade: 7, handle: 3}
+      handover: {handle: 9, blade: 0}
       pickup: {handle: 10, blade: 1}
       clean: {handle: 10, blade: 1}
 
@@ -146,7 +151,7 @@ categories:
              why: "the broad flat blade that goes under the food"}
     tasks:
       use: {handle: 10, head: 1}
-      handover: {head: 8, handle: 4}
+      handover: {handle: 9, head: 3}
       pickup: {handle: 9, head: 5}
       clean: {handle: 9, head: 2}
 
@@ -280,8 +285,8 @@ categories:
                why: "the loop handle on its side"}
     tasks:
       use: {handle: 10, body: 3}
-      handover: {body: 9, handle: 3}
-      handover+hot: {body: 7, handle: 4}
+      handover: {handle: 9, body: 5}
+      handover+hot: {body: 8, handle: 4}
       pickup: {handle: 8, body: 7}
       pickup+hot: {handle: 10, body: 1}
       clean: {handle: 9, body: 4}
@@ -296,8 +301,8 @@ categories:
                why: "the small handle"}
     tasks:
       use: {handle: 10, body: 3}
-      handover: {body: 8, handle: 4}
-      handover+hot: {body: 6, handle: 5}
+      handover: {handle: 9, body: 4}
+      handover+hot: {body: 7, handle: 5}
       pickup: {handle: 8, body: 6}
       pickup+hot: {handle: 10, body: 1}
       clean: {handle: 9, body: 3}

@@ -7,8 +7,9 @@ from .offline_reasoner import Analysis
 _TASK_WORDS = {
     "use": "using it: the part the task works with must stay free, so the robot holds the part "
            "made for a hand",
-    "handover": "a hand-over: the person should receive the part made for a hand (and never a "
-                "dangerous part pointing at them), so the robot holds another safe part",
+    "handover": "a hand-over: the robot holds the part made for a hand, keeping blades, tips and "
+                "hot parts pointed away from the person (a hot drink is held by its body so the "
+                "person can take the handle)",
     "pickup": "picking it up: the robot should hold a sturdy part that gives a firm grasp and "
               "avoid fragile, sharp or hot parts",
     "clean": "cleaning it: the robot holds the part made for a hand so the rest can be cleaned",

@@ -10,20 +10,22 @@ from shapegrasp.shapes.prompt_text import render_graph_text
 from shapegrasp.stage import RobotSpec
 
 
-def test_knife_handle_for_cutting_blade_for_hand_over(offline):
+def test_knife_by_the_handle_for_cutting_and_for_hand_over(offline):
     cut, t = offline("knife", "cut the bread", gf.knife())
     assert cut.labels == {"rect0": "handle", "rect1": "blade", "triangle2": "blade"}
     assert cut.selected_id == "rect0"
     assert len(t["calls"]) == 4 and t["totals"]["repairs"] == 0
     handover, _ = offline("kitchen knife", "hand over the knife to a person", gf.knife())
     assert handover.labels["rect0"] == "handle"
-    assert handover.labels[handover.selected_id] == "blade"  # the person receives the handle
+    # the paper's hand-over convention: hold the handle, keep the blade away from the person
+    assert handover.selected_id == "rect0"
+    assert handover.scores["rect1"] <= 1 and handover.scores["triangle2"] <= 1
 
 
-def test_hammer_head_for_hand_over_handle_for_use(offline):
+def test_hammer_by_the_handle_for_hand_over_and_for_use(offline):
     hand, _ = offline("hammer", "hand over", gf.hammer())
     assert hand.labels == {"rect0": "head", "rect1": "handle"}
-    assert hand.ranking == ["rect0", "rect1"]
+    assert hand.ranking == ["rect1", "rect0"]
     use, _ = offline("hammer", "hammer a nail", gf.hammer())
     assert use.ranking == ["rect1", "rect0"]
 
@@ -92,13 +94,13 @@ def test_ablations_change_the_conversation(offline, part_id, task_r, stages):
         assert "robot hand" in t["messages"][-2]["content"]  # the framing moves into the score prompt
     assert result.ablations == {"part_identification": part_id, "task_reasoning": task_r,
                                 "use_object_name": True, "gripper_width_in_prompt": False}
-    assert result.selected_id == "rect0"
+    assert result.selected_id == "rect1"
 
 
 def test_score_range_is_the_prompts(offline):
     result, t = offline("hammer", "hand over", gf.hammer(), score_min=1, score_max=5)
     assert "from 1" in t["messages"][-2]["content"] and "to 5" in t["messages"][-2]["content"]
-    assert all(1 <= s <= 5 for s in result.scores.values()) and result.selected_id == "rect0"
+    assert all(1 <= s <= 5 for s in result.scores.values()) and result.selected_id == "rect1"
 
 
 def test_parser_reads_the_graph_text_back():
