@@ -1,0 +1,92 @@
+"""Executor `jaco_sim`: the simulated Kinova Jaco tries the planned grasp and lifts."""
+from __future__ import annotations
+
+import logging
+from typing import Any, ClassVar
+
+import numpy as np
+from pydantic import Field
+
+from shapegrasp.artifacts import ExecutionOutcome, GraspPose, Observation
+from shapegrasp.errors import InputError
+from shapegrasp.registry import register
+from shapegrasp.sim.handle import SimulationHandle
+from shapegrasp.stages import Executor
+
+log = logging.getLogger("shapegrasp")
+
+
+def grasp_matrix(grasp: GraspPose, observation: Observation) -> np.ndarray:
+    """The planned gripper pose as a 4x4 world matrix (from the world fields or via camera_to_world)."""
+    T = np.eye(4)
+    if grasp.position_world_m is not None and grasp.rotation_world is not None:
+        T[:3, :3] = np.asarray(grasp.rotation_world, dtype=float)
+        T[:3, 3] = grasp.position_world_m
+        return T
+    if observation.camera_to_world is None:
+        raise InputError("the grasp has no world pose and the observation no camera_to_world; "
+                         "executor jaco_sim needs scene=sim")
+    C = np.eye(4)
+    C[:3, :3] = np.asarray(grasp.rotation_camera, dtype=float)
+    C[:3, 3] = grasp.position_camera_m
+    return np.asarray(observation.camera_to_world, dtype=float) @ C
+
+
+@register("jaco_sim")
+class JacoSim(Executor):
+    """Kinova Jaco 2 (j2n6s300) in SAPIEN: pre-grasp above the pose, descend, close, lift, hold.
+
+    Success: the object rose at least ``success_rise_m`` and the fingers still touch it at
+    the end. ``touched_parts`` lists the ground-truth parts the fingers touched. An
+    unreachable pose or a physics blow-up is a recorded failure, not an error.
+    """
+
+    inputs: ClassVar[dict[str, type]] = {"observation": Observation, "grasp": GraspPose,
+                                         "simulation": SimulationHandle}
+
+    class Params(Executor.Params):
+        pregrasp_m: float = Field(0.10, gt=0, le=0.3, description="pre-grasp distance above the grasp, m")
+        lift_m: float = Field(0.10, gt=0, le=0.3, description="how high to lift, m")
+        grasp_depth_m: float = Field(0.02, ge=0, le=0.1,
+                                     description="go this far past the planned (surface) point along the approach, m")
+        table_clearance_m: float = Field(0.004, ge=0, description="fingertips stay this far above the table, m")
+        hold_s: float = Field(1.0, ge=0, description="hold time after the lift, s")
+        success_rise_m: float = Field(0.05, gt=0, description="rise that counts as a lift, m")
+        ik_random_seeds: int = Field(8, ge=0, le=100, description="random IK restarts besides the fixed seeds")
+        gif_frames: int = Field(8, ge=0, le=60, description="frames in lift.gif (0 = no GIF)")
+        attempt_infeasible: bool = Field(True, description="also try grasps the planner marked too wide")
+
+    def run(self, observation: Observation, grasp: GraspPose, simulation: SimulationHandle) -> ExecutionOutcome:
+        from shapegrasp.sim.episode import EpisodeConfig, run_episode
+
+        p = self.params
+        T = grasp_matrix(grasp, observation)
+        accepted = list(simulation.accepted_parts)
+        if not grasp.feasible and not p.attempt_infeasible:
+            return ExecutionOutcome(executor="jaco_sim", attempted=False, success=False,
+                                    reason="the planner marked the grasp infeasible (part wider than the gripper)")
+        gif = self.picture_path("lift.gif") if p.gif_frames > 0 else None
+        cfg = EpisodeConfig(pregrasp_m=p.pregrasp_m, lift_m=p.lift_m, grasp_depth_m=p.grasp_depth_m,
+                            table_clearance_m=p.table_clearance_m, hold_s=p.hold_s,
+                            success_rise_m=p.success_rise_m, ik_random_seeds=p.ik_random_seeds,
+                            frames=p.gif_frames if gif is not None else 0)
+        try:
+            res = run_episode(simulation, T, cfg, render_frames=gif is not None)
+        except RuntimeError as exc:  # SAPIEN/PhysX raise RuntimeError; record, do not crash the run
+            log.warning("jaco_sim: simulator error: %s", exc)
+            return ExecutionOutcome(executor="jaco_sim", attempted=False, success=False,
+                                    reason=f"simulator error: {exc}")
+        artifacts: dict[str, str] = {}
+        if gif is not None and res.frames:
+            import imageio
+
+            imageio.mimsave(gif, res.frames, duration=0.25, loop=0)
+            artifacts["lift_gif"] = gif.name
+        details = dict(res.details)
+        details.update({"parts_in_hand_at_end": res.parts_in_hand_at_end, "accepted_parts": accepted,
+                        "touched_accepted_part": bool(set(res.touched_parts) & set(accepted)),
+                        "grasp_world": T.round(5).tolist(), "grasp_feasible": grasp.feasible})
+        return ExecutionOutcome(executor="jaco_sim", attempted=res.attempted, success=res.success,
+                                lift_height_m=round(float(res.lift_height_m), 4),
+                                touched_parts=res.touched_parts, reason=res.reason, artifacts=artifacts,
+                                details=details)
