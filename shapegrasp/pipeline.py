@@ -49,8 +49,10 @@ class Pipeline:
                 if inp in self.producer:
                     deps.add(self.producer[inp])
                 elif inp not in stage.optional_inputs:
+                    hint = stage.input_hints.get(inp)
                     raise PipelineError(f"stage '{slot}' ({type(stage).__name__}) needs artifact "
-                                        f"'{inp}', which no selected stage produces")
+                                        f"'{inp}', which no selected stage produces"
+                                        + (f": {hint}" if hint else ""))
             self.depends[slot] = deps
         sorter = graphlib.TopologicalSorter(self.depends)
         try:

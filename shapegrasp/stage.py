@@ -84,6 +84,7 @@ class Stage(Plugin):
     inputs: ClassVar[dict[str, type]] = {}
     outputs: ClassVar[dict[str, type]] = {}
     optional_inputs: ClassVar[frozenset[str]] = frozenset()
+    input_hints: ClassVar[dict[str, str]] = {}  # input -> what to select so that it is produced
 
     def run(self, **inputs: Any) -> Any:  # pragma: no cover - abstract
         raise NotImplementedError

@@ -43,6 +43,8 @@ class JacoSim(Executor):
 
     inputs: ClassVar[dict[str, type]] = {"observation": Observation, "grasp": GraspPose,
                                          "simulation": SimulationHandle}
+    input_hints: ClassVar[dict[str, str]] = {
+        "simulation": "the simulated Jaco needs the simulated scene: add scene=sim"}
 
     class Params(Executor.Params):
         pregrasp_m: float = Field(0.10, gt=0, le=0.3, description="pre-grasp distance above the grasp, m")
