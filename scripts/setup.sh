@@ -54,7 +54,7 @@ PY=.venv/bin/python
 stamp=.venv/.shapegrasp-installed
 if [ ! -f "$stamp" ] || [ pyproject.toml -nt "$stamp" ]; then
   $PY -m pip install -q --upgrade pip
-  $PY -m pip install -q -e ".[dev]" -c scripts/constraints.txt
+  $PY -m pip install -q -e ".[dev,cluster]" -c scripts/constraints.txt
   # sapien pulls in opencv-python (the GUI build, needs libGL); both wheels write cv2/.
   # Reinstall the headless build last so its files win.
   cvver=$($PY -c "import importlib.metadata as m; print(m.version('opencv-python-headless'))")

@@ -27,6 +27,8 @@ def test_every_option_of_every_group_composes_and_builds(group, option, tmp_path
         pytest.skip("rgbd needs file paths; covered by tests/perception")
     if group == "llm" and option == "litellm":
         overrides.append("llm.model=openai/test-model")
+    if group == "executor" and option == "jaco_sim":
+        overrides.append("scene=sim")  # the simulated arm acts in the simulated scene
     if group in ("decomposer", "selector"):
         pytest.skip("decomposer/selector options are composed through the decomp group")
     cfg = compose_config(overrides)

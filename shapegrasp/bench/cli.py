@@ -1,0 +1,102 @@
+"""`python -m shapegrasp.bench`: the simulated evaluation of the paper (Sec. IV).
+
+Examples:
+  python -m shapegrasp.bench                              # 49 items, default pipeline, no executor
+  python -m shapegrasp.bench --executor --out outputs/bench_lift
+  python -m shapegrasp.bench llm=starling decomp=2d --first 5
+  python -m shapegrasp.bench --suite paper --backends gpt4,starling
+  python -m shapegrasp.bench --report-only --out outputs/bench
+
+Running again with the same --out resumes: finished items (in results.jsonl) are kept and
+only the others run. Pipeline overrides are Hydra overrides, as for `python -m shapegrasp`.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from shapegrasp.errors import ShapeGraspError
+
+from .suites import BACKENDS, SUITES
+
+
+def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
+    p = argparse.ArgumentParser(prog="python -m shapegrasp.bench", description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("overrides", nargs="*", help="pipeline overrides, e.g. llm=starling decomp=2d "
+                   "reasoner.part_identification=false (applied to every item)")
+    p.add_argument("--out", type=Path, default=Path("outputs/bench"),
+                   help="output folder (results.jsonl, metrics.json, report.md, runs/); "
+                        "reusing it resumes (default: %(default)s)")
+    p.add_argument("--suite", choices=SUITES, default="main",
+                   help="main: the configuration as given; variants: + Table I rows; ablation: + "
+                        "Table III rows; threshold: the gamma figure; backends: + --backends rows; "
+                        "paper: all of them (default: %(default)s)")
+    p.add_argument("--tasks", default="all", help="'all' or comma-separated item indices, item ids "
+                   "(e.g. 07_hammer_02_hand_over) or object ids (default: all)")
+    p.add_argument("--first", type=int, default=None, help="only the first N of the selected items")
+    p.add_argument("--executor", action=argparse.BooleanOptionalAction, default=False,
+                   help="attempt the lift with the simulated Jaco (executor=jaco_sim)")
+    p.add_argument("--seed", type=int, default=0, help="object/scene/pipeline seed (default: 0)")
+    p.add_argument("--segmenter", default="mask", help="segmenter plugin; 'mask' takes the "
+                   "simulator's exact mask, as a stand-in for SAM (default: %(default)s)")
+    p.add_argument("--backends", default="", help="extra LLM backends for Table II, comma-separated "
+                   f"({', '.join(BACKENDS)}); one that is not available is reported as not run")
+    p.add_argument("--pictures", action="store_true", help="write each run's pictures into runs/")
+    p.add_argument("--cache-dir", type=Path, default=None,
+                   help="CoACD/LLM cache (default: <out>/cache, so a first run is timed cold)")
+    p.add_argument("--jobs", type=int, default=1, help="items run at once in worker processes "
+                   "(default: %(default)s; each worker starts its own SAPIEN)")
+    p.add_argument("--retry-failed", action="store_true", help="run items recorded as failed again")
+    p.add_argument("--report-only", action="store_true",
+                   help="only rebuild metrics.json and report.md from results.jsonl")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    return p.parse_args(argv)
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parse_args(argv)
+    try:
+        return _run(args)
+    except ShapeGraspError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"interrupted: finished items are in {args.out / 'results.jsonl'}; run the same "
+              f"command again to resume", file=sys.stderr)
+        return 130
+
+
+def _run(args: argparse.Namespace) -> int:
+    from .runner import BenchSettings, run_variants, select_items
+    from .results_store import ResultsLog
+    from .suites import suite_variants
+    from .summary import write_outputs
+
+    backends = [b.strip() for b in args.backends.split(",") if b.strip()]
+    variants = suite_variants(args.suite, backends)
+    settings = BenchSettings(out_dir=args.out, overrides=list(args.overrides), tasks=args.tasks,
+                             first=args.first, executor=args.executor, seed=args.seed,
+                             segmenter=args.segmenter, pictures=args.pictures,
+                             cache_dir=args.cache_dir, retry_failed=args.retry_failed,
+                             jobs=max(1, args.jobs))
+    n_items = len(select_items(args.tasks, args.first))
+    if args.report_only:
+        log, unavailable = ResultsLog(args.out / "results.jsonl"), {}
+    else:
+        log, unavailable = run_variants(variants, settings, progress=not args.no_progress)
+        if log.repaired_bytes:
+            print(f"note: dropped a truncated last line ({log.repaired_bytes} bytes) of "
+                  f"{log.path}; that item ran again", file=sys.stderr)
+    info = {"suite": args.suite, "overrides": list(args.overrides), "seed": args.seed,
+            "executor": args.executor, "segmenter": args.segmenter, "tasks": args.tasks,
+            "first": args.first, "n_items": n_items, "backends": backends}
+    metrics = write_outputs(args.out, log, variants, unavailable, info)
+    main_m = (metrics["variants"].get("main") or {}).get("metrics")
+    if main_m:
+        print(f"main: part selection {main_m['part_selection']}, part id {main_m['part_identification']} "
+              f"({main_m['part_identification_target']}), lift {main_m['lift_success']}, "
+              f"{main_m['n_errors']} errors, median {main_m['time_median_s']} s/item")
+    print(f"wrote {args.out / 'metrics.json'} and {args.out / 'report.md'}")
+    return 0

@@ -1,0 +1,110 @@
+"""Turn the result log into metrics.json, report.md and the threshold plot."""
+from __future__ import annotations
+
+import re
+from pathlib import Path
+from typing import Any
+
+from shapegrasp.app import write_json_atomic
+
+from .metrics import aggregate
+from .report import PAPER, render_report
+from .results_store import ResultsLog
+from .suites import THRESHOLD_OBJECTS, Variant
+
+
+def _gamma_of(name: str) -> tuple[str, float] | None:
+    m = re.fullmatch(r"gamma_(2d|3d)_([0-9.]+)", name)
+    return (m.group(1), float(m.group(2))) if m else None
+
+
+def threshold_series(log: ResultsLog, executor: bool) -> dict[str, Any]:
+    """Per decomposer and object: [{gamma, n_parts, success}] sorted by gamma."""
+    out: dict[str, Any] = {"success_metric": "Lift Success" if executor else "Part Selection"}
+    for rec in log:
+        g = _gamma_of(str(rec.get("variant", "")))
+        if g is None:
+            continue
+        d, gamma = g
+        n_parts = (rec.get("decomposition") or {}).get("n_parts") if rec.get("status") == "ok" else None
+        hit = rec.get("lift_success") if executor else rec.get("part_selection")
+        out.setdefault(d, {}).setdefault(rec["object_id"], []).append(
+            {"gamma": gamma, "n_parts": n_parts, "success": bool(hit) and (n_parts or 0) >= 2})
+    for d in ("2d", "3d"):
+        for series in (out.get(d) or {}).values():
+            series.sort(key=lambda p: p["gamma"])
+    return out if any(k in out for k in ("2d", "3d")) else {}
+
+
+def plot_threshold(series: dict[str, Any], path: Path) -> None:
+    """Number of parts and success vs gamma; 2D top row, 3D bottom row."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(2, 2, figsize=(10, 6.5), sharex=True)
+    for row, d in enumerate(("2d", "3d")):
+        for obj in THRESHOLD_OBJECTS:
+            pts = (series.get(d) or {}).get(obj) or []
+            g = [p["gamma"] for p in pts]
+            axes[row][0].plot(g, [p["n_parts"] if p["n_parts"] is not None else float("nan") for p in pts],
+                              marker="o", label=obj)
+            axes[row][1].plot(g, [1.0 if p["success"] else 0.0 for p in pts], marker="o",
+                              drawstyle="steps-mid", label=obj)
+        axes[row][0].set_ylabel(f"{d.upper()}: number of parts")
+        axes[row][1].set_ylabel(f"{d.upper()}: {series.get('success_metric', 'success')}")
+        axes[row][1].set_ylim(-0.1, 1.1)
+        for ax in axes[row]:
+            ax.grid(alpha=0.3)
+            ax.legend(fontsize=8)
+    for ax in axes[1]:
+        ax.set_xlabel("CoACD threshold gamma")
+    fig.suptitle("Threshold analysis: complex (sunglasses) vs simple (screwdriver)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def per_category(records: list[dict[str, Any]]) -> dict[str, Any]:
+    cats: dict[str, list[dict[str, Any]]] = {}
+    for r in records:
+        cats.setdefault(r.get("category", "?"), []).append(r)
+    return {c: aggregate(rs) for c, rs in cats.items()}
+
+
+def build_metrics(log: ResultsLog, variants: list[Variant], unavailable: dict[str, str],
+                  settings: dict[str, Any]) -> dict[str, Any]:
+    """metrics.json's content: every variant's aggregate plus the threshold series."""
+    out: dict[str, Any] = {"settings": settings, "variants": {}, "unavailable": dict(unavailable),
+                           "paper": PAPER}
+    known = {v.name: v for v in variants}
+    names = list(dict.fromkeys([v.name for v in variants] + [str(r.get("variant")) for r in log]))
+    for name in names:
+        if _gamma_of(name) is not None:
+            continue
+        recs = log.for_variant(name)
+        if not recs:
+            continue
+        v = known.get(name)
+        backends = sorted({str(r.get("backend")) for r in recs if r.get("backend")})
+        out["variants"][name] = {
+            "overrides": v.overrides if v else recs[0].get("variant_overrides", []),
+            "table": v.table if v else "", "backend": ", ".join(backends) or None,
+            "metrics": aggregate(recs)}
+    main = log.for_variant("main")
+    if main:
+        out["per_category"] = per_category(main)
+    out["threshold"] = threshold_series(log, bool(settings.get("executor")))
+    return out
+
+
+def write_outputs(out_dir: Path, log: ResultsLog, variants: list[Variant],
+                  unavailable: dict[str, str], settings: dict[str, Any]) -> dict[str, Any]:
+    """Write metrics.json, report.md and (when the threshold suite ran) threshold.png."""
+    metrics = build_metrics(log, variants, unavailable, settings)
+    if metrics["threshold"]:
+        plot_threshold(metrics["threshold"], out_dir / "threshold.png")
+    write_json_atomic(out_dir / "metrics.json", metrics)
+    (out_dir / "report.md").write_text(render_report(metrics), encoding="utf-8")
+    return metrics

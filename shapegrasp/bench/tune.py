@@ -1,0 +1,54 @@
+"""`python -m shapegrasp.bench.tune`: one benchmark as a Hydra job that returns Part Selection.
+
+This is what Hydra's Optuna sweeper optimises (``hydra/sweeper=shapegrasp_optuna``):
+every trial's pipeline overrides (e.g. ``selector.omega=7``) are applied to every
+benchmark item and the trial's value is the benchmark's Part Selection. Benchmark
+options go under ``+bench.``: ``tasks`` (default all), ``first``, ``executor`` (false),
+``seed`` (0), ``segmenter`` (mask). Each trial writes a normal benchmark folder (results,
+metrics.json, report.md) into its Hydra job directory under ``bench/``.
+
+  python -m shapegrasp.bench.tune -m hydra/sweeper=shapegrasp_optuna +bench.first=12
+  python -m shapegrasp.bench.tune +bench.first=5 selector.omega=7     # one trial
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import hydra
+from omegaconf import DictConfig
+
+from shapegrasp.app import CONF_DIR
+
+
+def _pipeline_overrides(task_overrides: list[str]) -> list[str]:
+    return [o for o in task_overrides if not o.lstrip("+~").startswith(("bench.", "bench="))]
+
+
+@hydra.main(version_base="1.3", config_path=str(CONF_DIR), config_name="config")
+def tune_main(cfg: DictConfig) -> float:
+    from hydra.core.hydra_config import HydraConfig
+
+    from .runner import BenchSettings, run_variants, select_items
+    from .suites import Variant
+    from .summary import write_outputs
+
+    hc = HydraConfig.get()
+    bench = cfg.get("bench") or {}
+    overrides = _pipeline_overrides(list(hc.overrides.task))
+    out_dir = Path(hc.runtime.output_dir) / "bench"
+    settings = BenchSettings(out_dir=out_dir, overrides=overrides, tasks=str(bench.get("tasks", "all")),
+                             first=bench.get("first"), executor=bool(bench.get("executor", False)),
+                             seed=int(bench.get("seed", 0)), segmenter=str(bench.get("segmenter", "mask")))
+    variants = [Variant("main")]
+    log, unavailable = run_variants(variants, settings, progress=False)
+    info = {"suite": "main", "overrides": overrides, "seed": settings.seed, "executor": settings.executor,
+            "segmenter": settings.segmenter, "tasks": settings.tasks, "first": settings.first,
+            "n_items": len(select_items(settings.tasks, settings.first))}
+    metrics = write_outputs(out_dir, log, variants, unavailable, info)
+    value = (metrics["variants"].get("main") or {}).get("metrics", {}).get("part_selection")
+    print(f"part selection {value} with {' '.join(overrides) or 'the defaults'} ({out_dir})")
+    return float(value or 0.0)
+
+
+if __name__ == "__main__":
+    tune_main()
