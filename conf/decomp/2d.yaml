@@ -3,6 +3,7 @@
 defaults:
   - /decomposer@decomposer_2d: coacd_2d
   - /selector: fixed
+  - _self_
 
 decomposer_3d:
   plugin: none

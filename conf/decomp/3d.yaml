@@ -3,6 +3,7 @@
 defaults:
   - /decomposer@decomposer_3d: coacd_3d
   - /selector: fixed
+  - _self_
 
 decomposer_2d:
   plugin: none

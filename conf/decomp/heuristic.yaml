@@ -4,3 +4,4 @@ defaults:
   - /decomposer@decomposer_2d: coacd_2d
   - /decomposer@decomposer_3d: coacd_3d
   - /selector: heuristic
+  - _self_

@@ -1,0 +1,73 @@
+"""The concavity-threshold search shared by the 2D and 3D decomposers (SPEC step 5).
+
+Start at ``gamma_start`` and lower by ``step`` (the last try is ``floor`` itself) until
+CoACD gives at least ``min_parts`` parts of meaningful size (``min_part_fraction`` of the
+object's area). Every gamma tried is recorded. Parts below the meaningful size are merged
+into the neighbour they touch most, or dropped when isolated (see ``fold_small_parts``).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+from ..artifacts import ConvexPart, ThresholdTrial
+from ..errors import ConfigError
+from .part_polygons import Candidate, fold_small_parts, to_convex_parts
+
+
+@dataclass
+class SearchOutcome:
+    parts: list[ConvexPart]
+    gamma: float
+    trials: list[ThresholdTrial]
+    reason: str
+    cached: bool  # every CoACD result came from the cache
+    n_raw: int = 0
+
+
+def gamma_schedule(start: float, step: float, floor: float) -> list[float]:
+    """start, start - step, ... while above floor, then floor itself."""
+    if not (0 < floor <= start) or step <= 0:
+        raise ConfigError(f"threshold search needs 0 < floor <= gamma_start and step > 0 "
+                          f"(got gamma_start={start}, step={step}, floor={floor})")
+    out: list[float] = []
+    i = 0
+    while True:
+        g = round(start - i * step, 6)
+        if g <= floor + 1e-9:
+            break
+        out.append(g)
+        i += 1
+    out.append(round(floor, 6))
+    return out
+
+
+def search_threshold(decompose: Callable[[float], tuple[list[Candidate], int, bool]], *,
+                     object_area: float, shape, gamma_start: float, step: float, floor: float,
+                     min_parts: int, min_part_fraction: float) -> SearchOutcome:
+    """Run ``decompose(gamma) -> (candidates, n_coacd_parts, from_cache)`` down the schedule."""
+    trials: list[ThresholdTrial] = []
+    all_cached = True
+    limit = min_part_fraction * object_area
+    pct = f"{min_part_fraction:.0%}"
+    for gamma in gamma_schedule(gamma_start, step, floor):
+        cands, n_raw, hit = decompose(gamma)
+        all_cached &= hit
+        n_meaningful = sum(c.polygon.area >= limit for c in cands)
+        trials.append(ThresholdTrial(gamma=gamma, n_parts=n_raw, n_meaningful=n_meaningful))
+        if n_meaningful >= min_parts:
+            break
+    kept, merged, dropped = fold_small_parts(cands, object_area, min_part_fraction, shape)
+    extra = []
+    if merged:
+        extra.append(f"{merged} smaller part{'s' * (merged > 1)} merged into a neighbour")
+    if dropped:
+        extra.append(f"{dropped} isolated fragment{'s' * (dropped > 1)} dropped")
+    tail = f" ({'; '.join(extra)})" if extra else ""
+    if n_meaningful >= min_parts:
+        reason = f"gamma {gamma:g} gave {len(kept)} parts of at least {pct} of the object's area{tail}"
+    else:
+        reason = (f"no gamma from {gamma_start:g} down to the floor {floor:g} gave {min_parts} parts of at "
+                  f"least {pct} of the object's area; kept {len(kept)} part{'s' * (len(kept) != 1)} at "
+                  f"gamma {gamma:g}{tail}")
+    return SearchOutcome(to_convex_parts(kept), gamma, trials, reason, all_cached, n_raw)
