@@ -20,7 +20,7 @@ def group_options():
 
 
 @pytest.mark.parametrize("group,option", list(group_options()))
-def test_every_option_of_every_group_composes_and_builds(group, option, tmp_path):
+def test_every_option_of_every_group_composes_and_builds(group, option, tmp_path, monkeypatch):
     """Each option composes with the defaults and its plugin(s) build with their parameters."""
     overrides = [f"{group}={option}"]
     if group == "scene" and option == "rgbd":
@@ -35,6 +35,7 @@ def test_every_option_of_every_group_composes_and_builds(group, option, tmp_path
     pipeline = build_pipeline(cfg, make_context(cfg, tmp_path, write_pictures=False))
     assert pipeline.order[0] == "scene"
     if group == "llm":
+        monkeypatch.setenv("OPENAI_API_KEY", "sk-test-not-a-real-key")
         make_context(cfg, tmp_path).build_component("llm")
 
 
@@ -64,7 +65,7 @@ def test_help_does_not_import_heavy_libraries():
 
 
 def test_cfg_job_shows_composed_config(run_cli):
-    proc = run_cli("--cfg", "job", "llm=starling", "decomp=2d")
+    proc = run_cli("llm=starling", "decomp=2d", "--cfg", "job")
     assert proc.returncode == 0, proc.stderr
     cfg = OmegaConf.create(proc.stdout)
     assert cfg.selector.source == "2d" and cfg.decomposer_3d.plugin == "none"
