@@ -14,10 +14,11 @@ from typing import Any
 import hydra
 from hydra.core.hydra_config import HydraConfig
 from hydra.types import RunMode
-from omegaconf import DictConfig
+from omegaconf import DictConfig, OmegaConf
 
 from .app import CONF_DIR, build_pipeline, make_context, run_pipeline, write_json_atomic
 from .errors import ShapeGraspError
+from .secrets import scrub_run_dir
 
 log = logging.getLogger("shapegrasp")
 
@@ -72,6 +73,7 @@ def hydra_main(cfg: DictConfig) -> Any:
     hc = HydraConfig.get()
     run_dir = Path(hc.runtime.output_dir)
     multirun = hc.mode == RunMode.MULTIRUN
+    scrub_run_dir(run_dir, OmegaConf.to_container(cfg, resolve=False), hc.overrides.task)
     try:
         if cfg.print_dag:
             print(build_pipeline(cfg, make_context(cfg, run_dir, write_pictures=False)).describe())

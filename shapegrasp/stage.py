@@ -66,8 +66,14 @@ class Plugin:
         try:
             return cls.Params(**dict(raw))
         except ValidationError as exc:
+            from .secrets import SECRET_KEY
+
             err = exc.errors()[0]
             loc = ".".join(str(p) for p in err.get("loc", ())) or "?"
+            if SECRET_KEY.search(loc) and not loc.endswith("_env"):
+                raise ConfigError(f"{where}: parameter '{loc}' is not accepted: never put a secret in "
+                                  f"the config; export it in an environment variable and name that "
+                                  f"variable instead (e.g. api_key_env)") from None
             raise ConfigError(f"{where}: invalid parameter '{loc}': {err.get('msg')} "
                               f"(got {err.get('input')!r})") from None
 
