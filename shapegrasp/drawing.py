@@ -29,6 +29,25 @@ def _style(shape: Sequence[int]) -> tuple[float, int]:
     return float(np.clip(side / 900.0, 0.3, 1.2)), max(1, int(round(side / 300.0)))
 
 
+def _canvas(rgb: np.ndarray, min_side: int | None) -> tuple[np.ndarray, int]:
+    """A copy of the image, enlarged by an integer factor so its short side is >= min_side
+    (small frames stay legible); returns the canvas and the factor."""
+    import cv2
+
+    img = np.ascontiguousarray(rgb, dtype=np.uint8)
+    k = 1
+    if min_side:
+        k = int(np.clip(np.ceil(min_side / float(min(img.shape[:2]))), 1, 4))
+    if k > 1:
+        return cv2.resize(img, (img.shape[1] * k, img.shape[0] * k), interpolation=cv2.INTER_NEAREST), k
+    return img.copy(), 1
+
+
+def _to_canvas(pts: Sequence[Sequence[float]] | np.ndarray, k: int) -> np.ndarray:
+    """Pixel coordinates (pixel centres) of the original image on a k-times canvas."""
+    return np.asarray(pts, dtype=np.float64) * k + (k - 1) / 2.0
+
+
 def primitive_outline(node: "ShapeNode") -> np.ndarray:
     """(K, 2) float points outlining a node's primitive, in pixels."""
     from shapegrasp.shapes.primitives import ellipse_outline
@@ -104,17 +123,19 @@ def _fill(img: np.ndarray, polygon: Sequence[Sequence[float]], color: tuple[int,
     cv2.addWeighted(layer, alpha, img, 1.0 - alpha, 0.0, dst=img)
 
 
-def draw_shapes(rgb: np.ndarray, graph: "ShapeGraph") -> np.ndarray:
-    """Every node's primitive over the image, with its id at the centroid (RGB uint8)."""
-    img = np.ascontiguousarray(rgb, dtype=np.uint8).copy()
+def draw_shapes(rgb: np.ndarray, graph: "ShapeGraph", *, min_side: int | None = 480) -> np.ndarray:
+    """Every node's primitive over the image, with its id at the centroid (RGB uint8).
+
+    Images whose short side is below ``min_side`` are enlarged by an integer factor first."""
+    img, k = _canvas(rgb, min_side)
     scale, th = _style(img.shape)
     for i, node in enumerate(graph.nodes):
         color = PART_COLORS[i % len(PART_COLORS)]
-        _fill(img, node.polygon_px, color, 0.25)
-        _poly(img, primitive_outline(node), color, th)
+        _fill(img, _to_canvas(node.polygon_px, k), color, 0.25)
+        _poly(img, _to_canvas(primitive_outline(node), k), color, th)
     labels = _Labels(img, scale)
     for node in graph.nodes:
-        labels.add(node.id, node.centroid_px, (255, 255, 255))
+        labels.add(node.id, _to_canvas(node.centroid_px, k), (255, 255, 255))
     return img
 
 
@@ -128,11 +149,13 @@ def grasp_bar(observation: "Observation", grasp: "GraspPose") -> tuple[np.ndarra
 
 
 def draw_overlay(observation: "Observation", graph: "ShapeGraph", reasoning: "PartReasoning | None" = None,
-                 grasp: "GraspPose | None" = None) -> np.ndarray:
-    """The image with the parts, their primitives, ids and labels, the selection and the grasp (RGB)."""
+                 grasp: "GraspPose | None" = None, *, min_side: int | None = 480) -> np.ndarray:
+    """The image with the parts, their primitives, ids and labels, the selection and the grasp (RGB).
+
+    Images whose short side is below ``min_side`` are enlarged by an integer factor first."""
     import cv2
 
-    img = np.ascontiguousarray(observation.rgb, dtype=np.uint8).copy()
+    img, k = _canvas(observation.rgb, min_side)
     scale, th = _style(img.shape)
     selected = reasoning.selected_id if reasoning is not None and reasoning.ranking else None
     if grasp is not None:
@@ -140,10 +163,12 @@ def draw_overlay(observation: "Observation", graph: "ShapeGraph", reasoning: "Pa
     for i, node in enumerate(graph.nodes):
         is_sel = node.id == selected
         color = SELECTED_COLOR if is_sel else PART_COLORS[i % len(PART_COLORS)]
-        _fill(img, node.polygon_px, color, 0.45 if is_sel else 0.2)
-        _poly(img, primitive_outline(node), color, th * 2 if is_sel else th)
+        _fill(img, _to_canvas(node.polygon_px, k), color, 0.45 if is_sel else 0.2)
+        _poly(img, _to_canvas(primitive_outline(node), k), color, th * 2 if is_sel else th)
     labels = _Labels(img, scale)
     bar = grasp_bar(observation, grasp) if grasp is not None else None
+    if bar is not None:
+        bar = tuple(_to_canvas(p, k) for p in bar)
     if bar is not None and np.isfinite(np.vstack(bar)).all():  # keep labels off the grasp
         q = np.vstack(bar)
         r = max(4.0, 6.0 * th)
@@ -160,7 +185,7 @@ def draw_overlay(observation: "Observation", graph: "ShapeGraph", reasoning: "Pa
                 text += f" {score:g}"
         elif node.label:
             text += f" {node.label}"
-        labels.add(text, node.centroid_px, SELECTED_COLOR if node.id == selected else (255, 255, 255))
+        labels.add(text, _to_canvas(node.centroid_px, k), SELECTED_COLOR if node.id == selected else (255, 255, 255))
     if grasp is not None and bar is not None:
         centre, f0, f1 = bar
         if np.isfinite(np.vstack([centre, f0, f1])).all():

@@ -160,7 +160,10 @@ def test_overlay_marks_selection_and_grasp(ctx, tmp_path):
                       yaw_deg=0.0, width_m=0.03, part_width_m=0.02)
     img = draw_overlay(sc.observation, g, r, grasp)
     plain = draw_overlay(sc.observation, g)
-    assert img.shape == sc.observation.rgb.shape and img.dtype == np.uint8
+    h, w = sc.observation.rgb.shape[:2]
+    k = img.shape[0] // h
+    assert img.shape == (h * k, w * k, 3) and img.dtype == np.uint8 and min(img.shape[:2]) >= 480
+    assert draw_overlay(sc.observation, g, min_side=None).shape == sc.observation.rgb.shape
     assert (np.abs(img.astype(int) - np.array(SELECTED_COLOR)).sum(axis=2) < 30).any()
     assert not (np.abs(plain.astype(int) - np.array(SELECTED_COLOR)).sum(axis=2) < 30).any()
     magenta = (img[..., 0] > 200) & (img[..., 1] < 60) & (img[..., 2] > 200)
