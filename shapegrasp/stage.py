@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import inspect
+from abc import ABC, abstractmethod
 import logging
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -50,7 +51,7 @@ class StageContext:
         return build_plugin(kind, node, self, slot=kind)
 
 
-class Plugin:
+class Plugin(ABC):
     """Anything built from a config node ``{plugin: <name>, <param>: <value>, ...}``."""
 
     kind: ClassVar[str] = ""
@@ -92,8 +93,9 @@ class Stage(Plugin):
     optional_inputs: ClassVar[frozenset[str]] = frozenset()
     input_hints: ClassVar[dict[str, str]] = {}  # input -> what to select so that it is produced
 
-    def run(self, **inputs: Any) -> Any:  # pragma: no cover - abstract
-        raise NotImplementedError
+    @abstractmethod
+    def run(self, **inputs: Any) -> Any:
+        """Compute the declared outputs from the declared inputs."""
 
     def __init_subclass__(cls, **kw: Any) -> None:
         super().__init_subclass__(**kw)

@@ -1,6 +1,7 @@
 """The interface every LLM backend implements (litellm-backed, offline, or a user's own)."""
 from __future__ import annotations
 
+from abc import abstractmethod
 from typing import Any, ClassVar
 
 from pydantic import BaseModel
@@ -33,9 +34,10 @@ class LLMBackend(Plugin):
 
     kind: ClassVar[str] = "llm"
 
+    @abstractmethod
     def complete(self, messages: list[dict[str, str]], *,
-                 response_schema: dict[str, Any] | None = None) -> LLMReply:  # pragma: no cover
-        raise NotImplementedError
+                 response_schema: dict[str, Any] | None = None) -> LLMReply:
+        """Send the conversation and return the model's reply."""
 
     @property
     def model_name(self) -> str:
