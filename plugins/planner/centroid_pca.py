@@ -105,7 +105,7 @@ class CentroidPCAPlanner(GraspPlanner):
             return self._pose(cand, label, observation, margin, max_w, feasible=True, tried=tried, notes=notes)
         if first_too_wide is None:
             raise StageError(f"none of the nodes {order} has {self.params.min_points} or more valid 3D "
-                             "points; check the depth image and the point cloud")
+                             "points; check the depth image and the point cloud (planner=none stops after the part selection)")
         cand = first_too_wide
         label = reasoning.labels.get(cand.node.id) or cand.node.label
         return self._pose(cand, label, observation, margin, max_w, feasible=False,

@@ -53,3 +53,22 @@ def test_cli_in_point_on_the_table_fails_in_one_line(run_cli, user_frame):
     assert proc.returncode != 0
     assert "in-point [5, 5] is on the support plane (background)" in proc.stderr
     assert "Traceback" not in proc.stderr
+
+
+@pytest.mark.slow
+def test_all_depth_invalid_heuristic_takes_2d_and_forced_3d_fails(run_cli, user_frame, tmp_path):
+    args, folder = user_frame
+    np.save(folder / "no_depth.npy", np.zeros(cv2.imread(str(folder / "mask.png")).shape[:2], np.float32))
+    args = [a if not a.startswith("scene.depth=") else f"scene.depth={folder / 'no_depth.npy'}" for a in args]
+    args = [a for a in args if a != "decomp=2d"]
+    # no depth, no 3D grasp position either: stop after the part selection
+    heuristic = run_cli(*args, f"scene.mask={folder / 'mask.png'}", "planner=none", run_dir=tmp_path / "heuristic")
+    assert heuristic.returncode == 0, heuristic.stderr
+    dec = heuristic.result["decomposition"]
+    assert dec["source"] == "2d" and "3D unavailable" in dec["reason"]
+    assert heuristic.result["point_cloud"]["depth_confidence"] == 0.0
+    assert heuristic.result["selected"]["id"] in {n["id"] for n in heuristic.result["nodes"]}
+    forced = run_cli(*args, f"scene.mask={folder / 'mask.png'}", "decomp=3d", run_dir=tmp_path / "forced")
+    assert forced.returncode == 2
+    assert "Traceback" not in forced.stderr and len(forced.stderr.strip().splitlines()) == 1
+    assert "3d" in forced.stderr.lower() and not (tmp_path / "forced" / "result.json").exists()

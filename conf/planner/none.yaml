@@ -1,0 +1,2 @@
+# No grasp planner: the run ends with the part labels, scores and the selected part.
+plugin: none
