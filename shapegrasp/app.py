@@ -8,9 +8,6 @@ This is the programmatic API the CLI and the benchmark share:
 """
 from __future__ import annotations
 
-import json
-import os
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterable
@@ -19,6 +16,7 @@ from omegaconf import DictConfig, OmegaConf
 from pydantic import ValidationError
 
 from .artifacts import to_jsonable
+from .atomic_io import write_json_atomic
 from .builder import build_plugin, load_external_plugins
 from .errors import ConfigError
 from .pipeline import Pipeline
@@ -110,18 +108,3 @@ def _llm_summary(cfg: DictConfig) -> dict[str, Any] | None:
     if node is None:
         return None
     return {k: node.get(k) for k in ("plugin", "model", "api_base") if k in node}
-
-
-def write_json_atomic(path: Path, data: Any) -> None:
-    """Write JSON so that readers never see a half-written file."""
-    path = Path(path)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w") as fh:
-            json.dump(data, fh, indent=2)
-            fh.write("\n")
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise

@@ -16,7 +16,8 @@ from hydra.core.hydra_config import HydraConfig
 from hydra.types import RunMode
 from omegaconf import DictConfig, OmegaConf
 
-from .app import CONF_DIR, build_pipeline, make_context, run_pipeline, write_json_atomic
+from .app import CONF_DIR, build_pipeline, make_context, run_pipeline
+from .atomic_io import write_json_atomic
 from .errors import ShapeGraspError
 from .secrets import scrub_run_dir
 

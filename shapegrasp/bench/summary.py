@@ -5,7 +5,7 @@ import re
 from pathlib import Path
 from typing import Any
 
-from shapegrasp.app import write_json_atomic
+from shapegrasp.atomic_io import write_json_atomic
 
 from .metrics import aggregate
 from .report import PAPER, render_report

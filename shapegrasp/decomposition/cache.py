@@ -8,13 +8,12 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from ..atomic_io import write_atomic
 from . import CODE_VERSION
 
 
@@ -58,18 +57,7 @@ class PartsCache:
     def save(self, key: str, parts: list[np.ndarray]) -> None:
         if self.folder is None:
             return
-        self.folder.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=self.folder, prefix=f".{key[:16]}.", suffix=".tmp")
-        try:
-            with os.fdopen(fd, "wb") as fh:
-                arrays = {f"part_{i}": p for i, p in enumerate(parts)}
-                np.savez(fh, n_parts=np.int64(len(parts)), allow_pickle=False, **arrays)
-                fh.flush()
-                os.fsync(fh.fileno())
-            os.replace(tmp, self.path(key))
-        except BaseException:
-            try:
-                os.unlink(tmp)
-            except OSError:
-                pass
-            raise
+        arrays = {f"part_{i}": p for i, p in enumerate(parts)}
+        write_atomic(self.path(key), lambda fh: np.savez(fh, n_parts=np.int64(len(parts)),
+                                                         allow_pickle=False, **arrays),
+                     binary=True, fsync=True)

@@ -3,10 +3,10 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
-import tempfile
 from pathlib import Path
 from typing import Any
+
+from ..atomic_io import write_json_atomic
 
 
 def cache_key(material: dict[str, Any]) -> str:
@@ -38,22 +38,3 @@ class ReplyCache:
     def put(self, key: str, material: dict[str, Any], reply: dict[str, Any]) -> Path:
         """Store ``reply`` (a JSON-ready dict) for ``key``; concurrent writers cannot tear it."""
         return write_json_atomic(self.path(key), {"key": key, "request": material, "reply": reply})
-
-
-def write_json_atomic(path: Path, data: Any) -> Path:
-    """Write JSON to ``path`` via a temporary file in the same folder and ``os.replace``."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            json.dump(data, fh, indent=2, ensure_ascii=False)
-            fh.write("\n")
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
-    return path

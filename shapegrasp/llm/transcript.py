@@ -7,7 +7,7 @@ from pathlib import Path
 from typing import Any
 
 from .backend import LLMReply, redact
-from .cache import write_json_atomic
+from ..atomic_io import write_json_atomic
 
 
 class Transcript:
