@@ -12,6 +12,7 @@ defaults:
   - executor: none           # none | jaco_sim
   - robot: jaco
   - override hydra/job_logging: shapegrasp
+  - override hydra/help: shapegrasp
   - _self_
 
 object: hammer               # the object's name, as the user would say it
