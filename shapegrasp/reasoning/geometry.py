@@ -32,6 +32,42 @@ class NodeGeometry:
     width_cm: float | None
     length_cm: float | None
     size_rank: int  # 0 = largest node
+    # For combining pieces of one part (``group_shape``): image-space extent and moments.
+    centroid_px: tuple[float, float] = (0.0, 0.0)
+    area_px: float = 0.0
+    width_px: float = 0.0
+    moments_px: tuple[float, float, float] = (0.0, 0.0, 0.0)  # own second moments xx, xy, yy
+    axial_extent: tuple[float, float] = (0.0, 1.0)  # lo..hi along the main axis, 0..1
+
+
+@dataclass
+class GroupShape:
+    """The combined shape of several nodes taken as one part."""
+
+    rel_area: float
+    elongation: float
+    width_px: float
+    endness: float  # 1 when the group reaches one end of the object and not the other
+
+
+def group_shape(members: list[NodeGeometry]) -> GroupShape:
+    """Area share, elongation, width and end position of the union of ``members``."""
+    a = np.array([max(g.area_px, 1e-9) for g in members])
+    c = np.array([g.centroid_px for g in members], dtype=float)
+    mean = (c * a[:, None]).sum(0) / a.sum()
+    cov = np.zeros((2, 2))
+    for g, ci, ai in zip(members, c, a):
+        xx, xy, yy = g.moments_px
+        off = ci - mean
+        cov += ai * (np.outer(off, off) + np.array([[xx, xy], [xy, yy]]))
+    evals = np.clip(np.linalg.eigvalsh(cov / a.sum()), 1e-9, None)
+    lo = min(g.axial_extent[0] for g in members)
+    hi = max(g.axial_extent[1] for g in members)
+    reach_lo, reach_hi = lo < 0.08, hi > 0.92
+    endness = 0.0 if reach_lo == reach_hi else max(1.0 - 2 * lo, 2 * hi - 1.0)
+    return GroupShape(rel_area=float(sum(g.rel_area for g in members)),
+                      elongation=float(math.sqrt(evals[1] / evals[0])),
+                      width_px=float(math.sqrt(12.0 * evals[0])), endness=float(min(1.0, endness)))
 
 
 def _dims_px(n: NodeFacts) -> tuple[float, float]:
@@ -90,10 +126,19 @@ def analyse(nodes: list[NodeFacts], edges: list[tuple[str, str, float]]) -> tupl
         pos = min(1.0, max(0.0, pos))
         cosang = abs(float(dirs[i] @ axis))
         across = (1.0 - cosang) if n.aspect_ratio >= 1.3 else 0.5
+        L, W = dims[i]
+        d = dirs[i]
+        perp = np.array([-d[1], d[0]])
+        inner = (L * L / 12.0) * np.outer(d, d) + (W * W / 12.0) * np.outer(perp, perp)
+        half = 0.5 * (cosang * L + math.sqrt(max(0.0, 1 - cosang ** 2)) * W)
+        p = float((cents[i] - mean) @ axis)
         out.append(NodeGeometry(
             id=n.id, shape=n.shape, color=n.color, rel_area=float(areas[i] / total),
             elongation=max(1.0, n.aspect_ratio), width_rel=float(widths[i] / wmax), position=pos,
             endness=abs(pos - 0.5) * 2.0, lateral=abs(float((cents[i] - mean) @ normal)) / span,
             across=across, degree=len(neigh[n.id]), neighbours=neigh[n.id],
-            width_cm=n.width_cm, length_cm=n.length_cm, size_rank=rank[i]))
+            width_cm=n.width_cm, length_cm=n.length_cm, size_rank=rank[i],
+            centroid_px=(float(cents[i][0]), float(cents[i][1])), area_px=float(px_area[i]), width_px=W,
+            moments_px=(float(inner[0, 0]), float(inner[0, 1]), float(inner[1, 1])),
+            axial_extent=(max(0.0, (p - half - lo) / span), min(1.0, (p + half - lo) / span))))
     return out, axis

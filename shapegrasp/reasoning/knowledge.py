@@ -33,6 +33,10 @@ class PartKnowledge:
     hazards: list[str] = field(default_factory=list)
     heats: bool = False
     why: str = ""
+    several: bool = False  # the object has more than one, apart from each other
+    attached_to: str | None = None  # the part it is fixed to (it should touch it)
+    when_task: list[str] = field(default_factory=list)  # only expected when the task says one of these
+    replaces: str | None = None  # the part it takes the place of when expected (a lid over a pot)
 
 
 @dataclass
@@ -44,6 +48,15 @@ class Category:
     parts: list[PartKnowledge]
     tasks: dict[str, dict[str, float]]
     task_phrases: dict[str, list[str]]
+
+    def parts_for(self, task: str) -> list[PartKnowledge]:
+        """The parts to expect for this task: a ``when_task`` part only when the task mentions
+        it, and then instead of the part it ``replaces``."""
+        text = " " + _norm(task) + " "
+        active = {p.name for p in self.parts if p.when_task and any(
+            re.search(rf"\b{re.escape(_norm(w))}\b", text) for w in p.when_task)}
+        replaced = {p.replaces for p in self.parts if p.name in active and p.replaces}
+        return [p for p in self.parts if (not p.when_task or p.name in active) and p.name not in replaced]
 
     def part(self, label: str) -> PartKnowledge | None:
         """The part a label names (exact, then ignoring case/plurals, then word overlap)."""
@@ -129,7 +142,9 @@ def load_knowledge(path: str | None = None) -> Knowledge:
                 width=pd.get("width"), across=pd.get("across"), shapes=list(pd.get("shapes", [])),
                 colors=list(pd.get("colors", [])), largest=bool(pd.get("largest", False)),
                 required=bool(pd.get("required", True)), hazards=list(pd.get("hazards", [])),
-                heats=bool(pd.get("heats", False)), why=str(pd.get("why", ""))))
+                heats=bool(pd.get("heats", False)), why=str(pd.get("why", "")),
+                several=bool(pd.get("several", False)), attached_to=pd.get("attached_to"), when_task=list(pd.get("when_task", [])),
+                replaces=pd.get("replaces")))
         tasks = {k: {pk: float(pv) for pk, pv in v.items()} for k, v in (c.get("tasks") or {}).items()}
         for k, table in tasks.items():
             unknown = set(table) - {p.name for p in parts}

@@ -14,7 +14,15 @@
 #     role:       grip (made for a hand) | function (the working end) | body | other
 #     hazards:    sharp | hot | fragile | delicate  (why to avoid it)
 #     heats:      true = it is the part that is hot when the object is "hot"
+#     attached_to: the part it is fixed to (it should touch a node of that part)
+#     several:    true = the object has more than one, apart from each other (two lenses)
+#     when_task:  phrases: the part is expected only when the task mentions one of them ...
+#     replaces:   ... and then in place of this part (a lid seen from above hides the pot)
 #     why:        one phrase the free-form reasoning uses
+#
+#   A decomposition may split one part into several nodes or lose a part; the reasoner
+#   chooses the labelling that explains all nodes best (see part_assignment.py), so these
+#   signatures describe the whole part.
 #   tasks.<task type>: part -> suitability 0..10 for the grasp; "<type>+<attribute>" applies
 #     when the object has that attribute (e.g. pickup+hot). Missing types fall back to the
 #     role defaults below.
@@ -59,7 +67,7 @@ categories:
                why: "the long shaft made to be held"}
       head: {role: function, area: [0.08, 0.5], elongation: [1, 4.5], position: end, across: true,
              width: wide, colors: [gray, silver, black], shapes: [rectangle, triangle, ellipse],
-             why: "the heavy striking end across the shaft"}
+             attached_to: handle, why: "the heavy striking end across the shaft"}
     tasks:
       use: {handle: 10, head: 1}
       handover: {handle: 9, head: 3}
@@ -73,7 +81,8 @@ categories:
                colors: [red, yellow, black, blue, green, lime, maroon, olive, fuchsia],
                shapes: [rectangle, ellipse], why: "the thick grip"}
       shaft: {role: function, area: [0.05, 0.5], elongation: [4, 60], width: narrow, position: end,
-              colors: [silver, gray, white, black], why: "the thin metal shaft ending in the tip"}
+              colors: [silver, gray, white, black], attached_to: handle,
+              why: "the thin metal shaft ending in the tip"}
     tasks:
       use: {handle: 10, shaft: 1}
       handover: {handle: 9, shaft: 3}
@@ -86,19 +95,23 @@ categories:
       handle: {role: grip, area: [0.3, 0.85], elongation: [2, 10], width: wide, largest: true,
                colors: [blue, black, yellow, red, gray, navy, green, teal],
                why: "the insulated grip"}
-      tip: {role: function, area: [0.04, 0.5], elongation: [2, 40], width: narrow, position: end,
-            colors: [silver, gray, white, black], hazards: [hot], heats: true,
-            why: "the metal barrel and tip that get hot enough to melt solder"}
+      barrel: {role: function, area: [0.04, 0.4], elongation: [3, 40], width: narrow,
+               colors: [silver, gray, white, black], hazards: [hot], heats: true, attached_to: handle,
+               why: "the thin metal tube holding the heater, hot when the iron is on"}
+      tip: {role: function, area: [0.003, 0.06], elongation: [2, 20], width: narrow, position: end,
+            shapes: [triangle, rectangle, ellipse], colors: [silver, gray, olive, maroon, black],
+            hazards: [hot], heats: true, required: false, attached_to: barrel,
+            why: "the small pointed tip that gets hot enough to melt solder"}
     tasks:
-      use: {handle: 10, tip: 0}
-      handover: {handle: 9, tip: 0}
-      pickup: {handle: 10, tip: 0}
-      clean: {handle: 9, tip: 0}
+      use: {handle: 10, barrel: 0, tip: 0}
+      handover: {handle: 9, barrel: 0, tip: 0}
+      pickup: {handle: 10, barrel: 0, tip: 0}
+      clean: {handle: 9, barrel: 0, tip: 0}
 
   wire cutter:
     aliases: [wire cutters, side cutter, diagonal cutter, cutting pliers, pliers, snips]
     parts:
-      handle: {role: grip, area: [0.1, 0.85], elongation: [2, 12],
+      handle: {role: grip, area: [0.1, 0.85], elongation: [2, 12], several: true,
                colors: [red, blue, yellow, black, green, lime, orange, fuchsia],
                why: "the coated grips squeezed by the hand"}
       jaws: {role: function, area: [0.06, 0.5], elongation: [1, 3.5], position: end,
@@ -115,10 +128,12 @@ categories:
     parts:
       lens: {role: function, area: [0.12, 0.5], elongation: [1, 2], shapes: [ellipse, circle],
              colors: [black, gray, navy, maroon, teal, olive, purple, silver], hazards: [delicate],
+             several: true,
              why: "a lens that scratches and smudges"}
       bridge: {role: grip, area: [0.01, 0.12], elongation: [1, 4], position: middle, width: narrow,
                required: false, why: "the small bridge between the lenses"}
       arm: {role: grip, area: [0.03, 0.3], elongation: [3.5, 30], width: narrow, required: false,
+            several: true,
             why: "a thin temple arm"}
     tasks:
       use: {arm: 9, bridge: 7, lens: 0}
@@ -129,9 +144,9 @@ categories:
   knife:
     aliases: [kitchen knife, chef knife, chef's knife, table knife, paring knife, bread knife, steak knife]
     parts:
-      blade: {role: function, area: [0.3, 0.8], elongation: [2.5, 15], position: end,
+      blade: {role: function, area: [0.3, 0.8], elongation: [2.5, 15], position: end, largest: true,
               shapes: [triangle, rectangle], colors: [silver, gray, white], hazards: [sharp],
-              why: "the sharp metal blade"}
+              attached_to: handle, why: "the sharp metal blade, usually longer than the handle"}
       handle: {role: grip, area: [0.2, 0.6], elongation: [2.5, 10],
                colors: [black, maroon, olive, red, navy, blue, purple, green, yellow, teal],
                shapes: [rectangle, ellipse], why: "the handle made for the hand"}
@@ -148,7 +163,7 @@ categories:
                colors: [black, red, white, gray, maroon, olive, blue], why: "the long handle"}
       head: {role: function, area: [0.25, 0.75], elongation: [1, 3], width: wide, position: end,
              colors: [black, silver, gray, white, red, blue], shapes: [rectangle, ellipse, triangle],
-             why: "the broad flat blade that goes under the food"}
+             attached_to: handle, why: "the broad flat blade that goes under the food"}
     tasks:
       use: {handle: 10, head: 1}
       handover: {handle: 9, head: 3}
@@ -163,10 +178,10 @@ categories:
              why: "the wide body that holds the wine"}
       neck: {role: grip, area: [0.05, 0.35], elongation: [1.5, 10], width: narrow, position: end,
              colors: [green, olive, maroon, black, teal, navy, purple, gray, silver, red],
-             why: "the narrow neck"}
+             attached_to: body, why: "the narrow neck"}
       cap: {role: other, area: [0.005, 0.08], elongation: [1, 4], width: narrow, position: end,
             required: false, colors: [silver, gray, red, maroon, black, yellow, white],
-            why: "the cork or cap at the top"}
+            attached_to: neck, why: "the cork or cap at the top"}
     tasks:
       use: {body: 9, neck: 6, cap: 0}
       handover: {body: 8, neck: 7, cap: 1}
@@ -179,19 +194,25 @@ categories:
       body: {role: body, area: [0.45, 0.92], elongation: [1, 1.6], shapes: [circle, ellipse],
              largest: true, colors: [gray, silver, black, white, maroon, red, navy], heats: true,
              why: "the round pot that holds the food"}
+      lid: {role: body, area: [0.45, 0.92], elongation: [1, 1.6], shapes: [circle, ellipse],
+            largest: true, colors: [gray, silver, black, white, maroon, red, navy, aqua], heats: true,
+            when_task: [lid, open, uncover, cover], replaces: body,
+            why: "the round lid that covers the pot, all one sees of it from above"}
       handle: {role: grip, area: [0.06, 0.45], elongation: [2.5, 15], position: end,
-               colors: [black, gray, maroon, silver, olive], why: "the long handle"}
+               colors: [black, gray, maroon, silver, olive], attached_to: body,
+               why: "the long handle"}
       lid knob: {role: grip, area: [0.003, 0.08], elongation: [1, 2.5], position: middle,
                  shapes: [circle, ellipse, rectangle], required: false,
                  colors: [black, gray, silver, maroon, red], why: "the small knob on the lid"}
     task_phrases:
-      lid: [open the lid, lift the lid, remove the lid, take off the lid, uncover, lid]
+      lid: [open the lid, lift the lid, remove the lid, take off the lid, take the lid off, uncover,
+            lid, open]
     tasks:
-      use: {handle: 10, body: 2, lid knob: 3}
-      handover: {handle: 9, body: 3, lid knob: 2}
-      pickup: {handle: 10, body: 4, lid knob: 2}
-      clean: {handle: 9, body: 4, lid knob: 2}
-      lid: {lid knob: 10, handle: 2, body: 1}
+      use: {handle: 10, body: 2, lid: 2, lid knob: 3}
+      handover: {handle: 9, body: 3, lid: 3, lid knob: 2}
+      pickup: {handle: 10, body: 4, lid: 3, lid knob: 2}
+      clean: {handle: 9, body: 4, lid: 3, lid knob: 2}
+      lid: {lid knob: 10, lid: 4, handle: 2, body: 1}
 
   flower:
     aliases: [rose, tulip, daisy, sunflower, flowers, bouquet]
@@ -202,7 +223,8 @@ categories:
                 why: "the delicate blossom"}
       stem: {role: grip, area: [0.05, 0.7], elongation: [4, 80], width: narrow,
              colors: [green, olive, lime, teal], why: "the long green stem"}
-      leaf: {role: other, area: [0.01, 0.25], elongation: [1.5, 6], required: false,
+      leaf: {role: other, area: [0.01, 0.25], elongation: [1.5, 6], required: false, several: true,
+             attached_to: stem,
              colors: [green, olive, lime, teal], why: "a leaf on the stem"}
     tasks:
       use: {stem: 10, leaf: 3, blossom: 0}
@@ -250,7 +272,7 @@ categories:
               hazards: [fragile], why: "the glass bulb"}
       base: {role: grip, area: [0.08, 0.45], elongation: [1, 2.5], width: narrow, position: end,
              shapes: [rectangle, triangle, ellipse], colors: [silver, gray, olive, yellow, white, black],
-             why: "the metal screw base"}
+             attached_to: glass, why: "the metal screw base"}
     task_phrases:
       install: [screw in, screw it in, screw into, screw it into, install, put in, insert, unscrew,
                 replace, change, fit]
@@ -268,7 +290,7 @@ categories:
              colors: [black, blue, gray, white, red, navy, silver, green, purple],
              why: "the plastic body"}
       plug: {role: function, area: [0.06, 0.45], elongation: [1, 3], width: narrow, position: end,
-             colors: [silver, gray, white], shapes: [rectangle], hazards: [delicate],
+             colors: [silver, gray, white], shapes: [rectangle], hazards: [delicate], attached_to: body,
              why: "the metal connector that goes into the port"}
     tasks:
       use: {body: 10, plug: 0}
@@ -282,7 +304,7 @@ categories:
       body: {role: body, area: [0.55, 0.95], elongation: [1, 1.7], largest: true, width: wide,
              shapes: [circle, ellipse, rectangle], heats: true, why: "the body that holds the drink"}
       handle: {role: grip, area: [0.03, 0.4], elongation: [1, 5], width: narrow, position: end,
-               why: "the loop handle on its side"}
+               attached_to: body, why: "the loop handle on its side"}
     tasks:
       use: {handle: 10, body: 3}
       handover: {handle: 9, body: 5}
@@ -298,7 +320,7 @@ categories:
              shapes: [circle, ellipse], hazards: [fragile], heats: true,
              why: "the thin porcelain cup body"}
       handle: {role: grip, area: [0.02, 0.35], elongation: [1, 5], width: narrow, position: end,
-               why: "the small handle"}
+               attached_to: body, why: "the small handle on its side"}
     tasks:
       use: {handle: 10, body: 3}
       handover: {handle: 9, body: 4}

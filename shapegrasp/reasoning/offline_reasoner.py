@@ -2,9 +2,9 @@
 
 Parts: each category's expected parts (``knowledge.yaml``) are matched softly against the
 nodes' geometry (size share, elongation, position along the main axis, relative width,
-orientation, shape, colour); every required part first gets its best node (an optimal
-assignment), then each remaining node takes its best-matching part, preferring the part
-of a touching node. Unknown objects get geometric role names.
+orientation, shape, colour as weak evidence, what touches what); the whole labelling is
+chosen at once, so a part may take several nodes (pieces of one part) and a part may be
+missing (see ``part_assignment``). Unknown objects get geometric role names.
 
 Tasks: the task's type (use / hand over / pick up / clean, or a category's own) picks the
 category's suitability table (or role defaults); hazards, a hot object, a part wider than
@@ -12,14 +12,11 @@ the gripper, and tiny parts lower the score.
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 
-import numpy as np
-from scipy.optimize import linear_sum_assignment
-
 from .geometry import NodeGeometry, analyse
-from .knowledge import Category, Knowledge, PartKnowledge, load_knowledge
+from .knowledge import Category, Knowledge, load_knowledge
+from .part_assignment import assign_parts
 from .prompt_parse import ConversationFacts
 
 GEOMETRIC_ROLES = {  # unknown objects: geometric role -> suitability per task type
@@ -29,42 +26,6 @@ GEOMETRIC_ROLES = {  # unknown objects: geometric role -> suitability per task t
     "middle part": {"use": 5, "handover": 5, "pickup": 6, "clean": 5},
     "small protrusion": {"use": 1, "handover": 1, "pickup": 1, "clean": 1},
 }
-
-
-def _range_match(x: float, rng: tuple[float, float]) -> float:
-    lo, hi = rng
-    if lo <= x <= hi:
-        return 1.0
-    d = math.log(max(lo, 1e-9) / max(x, 1e-9)) if x < lo else math.log(max(x, 1e-9) / max(hi, 1e-9))
-    return math.exp(-2.0 * d)
-
-
-def compatibility(g: NodeGeometry, p: PartKnowledge, max_rel_area: float) -> float:
-    """How well a node's geometry fits a part's signature, 0..1."""
-    terms: list[tuple[float, float]] = []
-    if p.area:
-        terms.append((2.0, _range_match(g.rel_area, p.area)))
-    if p.elongation:
-        terms.append((2.0, _range_match(g.elongation, p.elongation)))
-    if p.position == "end":
-        terms.append((1.0, g.endness))
-    elif p.position == "middle":
-        terms.append((1.0, 1.0 - g.endness))
-    if p.width == "narrow":
-        terms.append((1.0, 1.0 - g.width_rel))
-    elif p.width == "wide":
-        terms.append((1.0, g.width_rel))
-    if p.across is not None:
-        terms.append((1.5, g.across if p.across else 1.0 - g.across))
-    if p.shapes:
-        terms.append((0.5, 1.0 if g.shape in p.shapes else 0.0))
-    if p.colors and g.color:
-        terms.append((1.0, 1.0 if g.color in p.colors else 0.0))
-    if p.largest:
-        terms.append((1.0, 1.0 if g.size_rank == 0 else g.rel_area / max(max_rel_area, 1e-9)))
-    if not terms:
-        return 0.5
-    return sum(w * v for w, v in terms) / sum(w for w, _ in terms)
 
 
 @dataclass
@@ -81,39 +42,6 @@ class Analysis:
     scores10: dict[str, float] = field(default_factory=dict)  # 0..10
     reasons: dict[str, str] = field(default_factory=dict)
     notes: list[str] = field(default_factory=list)
-
-
-def assign_parts(geoms: list[NodeGeometry], cat: Category) -> tuple[dict[str, str], dict[str, float]]:
-    """Label every node with one of the category's parts."""
-    if not geoms:
-        return {}, {}
-    max_rel = max(g.rel_area for g in geoms)
-    comp = np.array([[compatibility(g, p, max_rel) for p in cat.parts] for g in geoms])
-    required = [j for j, p in enumerate(cat.parts) if p.required] or list(range(len(cat.parts)))
-    labels: dict[str, str] = {}
-    fit: dict[str, float] = {}
-    rows, cols = linear_sum_assignment(-comp[:, required])
-    for r, c in zip(rows, cols):
-        j = required[c]
-        labels[geoms[r].id] = cat.parts[j].name
-        fit[geoms[r].id] = float(comp[r, j])
-    # Remaining nodes, most confident first, join their best part (a touching node's part
-    # gets a small bonus: parts are usually contiguous).
-    todo = [i for i, g in enumerate(geoms) if g.id not in labels]
-    while todo:
-        best = None
-        for i in todo:
-            g = geoms[i]
-            neigh = {labels[n] for n in g.neighbours if n in labels}
-            for j, p in enumerate(cat.parts):
-                v = comp[i, j] + (0.1 if p.name in neigh else 0.0)
-                if best is None or v > best[0] + 1e-12:
-                    best = (v, i, j)
-        _, i, j = best  # type: ignore[misc]
-        labels[geoms[i].id] = cat.parts[j].name
-        fit[geoms[i].id] = float(comp[i, j])
-        todo.remove(i)
-    return {g.id: labels[g.id] for g in geoms}, fit
 
 
 def geometric_labels(geoms: list[NodeGeometry]) -> dict[str, str]:
@@ -140,7 +68,7 @@ def analyse_conversation(facts: ConversationFacts, knowledge: Knowledge | None =
     cat = kb.category(facts.object_name)
     a = Analysis(facts=facts, geoms=geoms, category=cat)
     if cat is not None:
-        a.labels, a.fit = assign_parts(geoms, cat)
+        a.labels, a.fit = assign_parts(geoms, cat.parts_for(facts.task))
     else:
         a.labels = geometric_labels(geoms)
     if facts.earlier_labels:  # the chain's own stage-2 answer is what the scores must follow
