@@ -97,6 +97,16 @@ def item_overrides(task: TaskSpec, settings: BenchSettings) -> list[str]:
     return out
 
 
+def item_values(task: TaskSpec) -> dict[str, Any]:
+    """The item's own config values (those ``item_overrides`` sets as key=value), as Python values."""
+    out: dict[str, Any] = {"scene.object": task.object_id, "object": object_name(task.object_id),
+                           "task": task.task, "object_attributes": list(task.attributes)}
+    if task.gripper_max_width_cm is not None:
+        out["robot.gripper_max_width_cm"] = task.gripper_max_width_cm
+        out["robot.tell_llm_gripper_width"] = True
+    return out
+
+
 def merge_overrides(*groups: list[str]) -> list[str]:
     """Later groups replace earlier overrides of the same key; order otherwise kept."""
     merged: dict[str, str] = {}
@@ -120,12 +130,42 @@ def compose(overrides: list[str]):
     return compose_config(overrides)
 
 
+_BASE_CONFIGS: dict[tuple[str, ...], Any] = {}
+
+
+def compose_item(task: TaskSpec, settings: BenchSettings, variant: Variant):
+    """The item's config: the variant's base config (composed once per process for the
+    overrides every item shares), with the item's own values set on a copy.
+
+    Hydra applies plain ``key=value`` overrides after composing the defaults list, so
+    setting them on a copy of the composed config gives the config ``compose`` would
+    (a test checks they are equal, ``hydra`` node aside); composing costs ~0.2 s, the copy
+    a few ms. Item keys
+    the user's or the variant's overrides set are left to those overrides.
+    """
+    import copy
+
+    from omegaconf import OmegaConf
+
+    shared = merge_overrides(item_overrides(task, settings), settings.overrides, variant.overrides)
+    own = {_key(ov): ov for ov in item_overrides(task, settings)}
+    values = {k: v for k, v in item_values(task).items() if own.get(k) in shared}
+    base = tuple(ov for ov in shared if not (_key(ov) in values and own.get(_key(ov)) == ov))
+    if base not in _BASE_CONFIGS:
+        if len(_BASE_CONFIGS) > 32:
+            _BASE_CONFIGS.clear()
+        _BASE_CONFIGS[base] = compose(list(base))
+    cfg = copy.deepcopy(_BASE_CONFIGS[base])
+    for key, value in values.items():
+        OmegaConf.update(cfg, key, value, merge=False)
+    return cfg
+
+
 def run_item(index: int, task: TaskSpec, variant: Variant, settings: BenchSettings) -> dict[str, Any]:
     """Run and score one item; errors become the record's ``error`` (except a missing backend)."""
     from shapegrasp.app import run_pipeline
 
     item = task_id(index, task)
-    overrides = merge_overrides(item_overrides(task, settings), settings.overrides, variant.overrides)
     category = make_object(task.object_id, settings.seed).category
     record: dict[str, Any] = {
         "variant": variant.name, "item_id": item, "index": index, "object_id": task.object_id,
@@ -137,7 +177,7 @@ def run_item(index: int, task: TaskSpec, variant: Variant, settings: BenchSettin
     }
     t0 = time.perf_counter()
     try:
-        cfg = compose(overrides)
+        cfg = compose_item(task, settings, variant)
         run_dir = settings.out_dir / "runs" / variant.name / item
         out = run_pipeline(cfg, run_dir, write_pictures=settings.pictures)
         record.update(score_run(out.artifacts, accepted_parts=task.accepted_parts,
