@@ -15,6 +15,7 @@ from typing import Sequence
 
 import numpy as np
 from shapely.geometry import Polygon
+from shapely.geometry.base import BaseGeometry
 
 
 @dataclass(frozen=True)
@@ -30,6 +31,25 @@ def _polygon(pts: Sequence[Sequence[float]]) -> Polygon:
     return poly if poly.is_valid else poly.buffer(0)
 
 
+def long_axis(region: BaseGeometry) -> tuple[np.ndarray, np.ndarray, float]:
+    """End points and length of the centre line of a region's minimum rotated rectangle.
+
+    Degenerate regions (shapely returns a LineString or a Point for them) give their own
+    segment, or a zero-length axis."""
+    mrr = region.minimum_rotated_rectangle
+    if mrr.geom_type != "Polygon":
+        pts = np.asarray(mrr.coords, dtype=np.float64).reshape(-1, 2)
+        if len(pts) == 0:
+            return np.zeros(2), np.zeros(2), 0.0
+        return pts[0], pts[-1], float(np.linalg.norm(pts[-1] - pts[0]))
+    box = np.asarray(mrr.exterior.coords, dtype=np.float64)[:4]
+    e1, e2 = box[1] - box[0], box[2] - box[1]
+    l1, l2 = float(np.linalg.norm(e1)), float(np.linalg.norm(e2))
+    if l1 >= l2:  # long side e1: its centre line runs between the mid-points of the short sides
+        return (box[0] + box[3]) / 2.0, (box[1] + box[2]) / 2.0, l1
+    return (box[0] + box[1]) / 2.0, (box[3] + box[2]) / 2.0, l2
+
+
 def find_contact(a: Sequence[Sequence[float]], b: Sequence[Sequence[float]], tol: float) -> Contact | None:
     """The contact of outlines ``a`` and ``b`` ([[u, v], ...]), or None when farther than ``tol`` px."""
     pa, pb = _polygon(a), _polygon(b)
@@ -39,15 +59,7 @@ def find_contact(a: Sequence[Sequence[float]], b: Sequence[Sequence[float]], tol
     region = pa.buffer(half).intersection(pb.buffer(half))
     if region.is_empty:
         return None
-    box = np.asarray(region.minimum_rotated_rectangle.exterior.coords, dtype=np.float64)[:4]
-    if len(box) < 4:  # degenerate region (a point or a segment)
-        box = np.vstack([box, box[-1:].repeat(4 - len(box), axis=0)]) if len(box) else np.zeros((4, 2))
-    e1, e2 = box[1] - box[0], box[2] - box[1]
-    l1, l2 = float(np.linalg.norm(e1)), float(np.linalg.norm(e2))
-    if l1 >= l2:  # long side e1: its centre line runs between the mid-points of the short sides
-        p0, p1, long_side = (box[0] + box[3]) / 2.0, (box[1] + box[2]) / 2.0, l1
-    else:
-        p0, p1, long_side = (box[0] + box[1]) / 2.0, (box[3] + box[2]) / 2.0, l2
+    p0, p1, long_side = long_axis(region)
     length = max(long_side - 2.0 * half, 0.0)
     mid, direction = (p0 + p1) / 2.0, (p1 - p0) / max(long_side, 1e-12)
     q0, q1 = mid - direction * length / 2.0, mid + direction * length / 2.0

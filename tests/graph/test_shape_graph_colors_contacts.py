@@ -59,3 +59,18 @@ def test_overlapping_parts_contact_is_the_overlaps_long_extent():
 def test_point_contact_has_zero_length():
     c = find_contact(A, [(10, 5), (20, 5), (20, 15)], tol=1.0)
     assert c is not None and c.length_px == pytest.approx(0.0, abs=0.1)
+
+
+def test_degenerate_contact_regions_do_not_crash():
+    """shapely gives a LineString / Point as the minimum rectangle of a degenerate region
+    (seen on a real benchmark item: a sliver part along another part's edge)."""
+    from shapely.geometry import LineString, Point
+
+    from shapegrasp.shapes.contacts import long_axis
+
+    p0, p1, length = long_axis(LineString([(0, 0), (3, 4)]))
+    assert length == pytest.approx(5.0) and tuple(p0) == (0, 0) and tuple(p1) == (3, 4)
+    assert long_axis(Point(1, 1))[2] == 0.0
+    sliver = [[0, 0], [10, 0], [10, 1e-9], [0, 1e-9]]
+    c = find_contact([[0, 0], [10, 0], [10, 5], [0, 5]], sliver, tol=0.0)
+    assert c is None or c.length_px >= 0
