@@ -133,6 +133,12 @@ def render_report(metrics: dict[str, Any]) -> str:
         ours = _f(m["part_selection"]) if m else _not_run(metrics, name, "--suite ablation")
         paper = PAPER["table3"].get(name, PAPER["table3"]["heuristic"])
         out.append(f"| {tr} | {pi} | {ours} | {_f(paper)} |")
+    if _backend_key(backend_of(metrics, "main")) == "offline" and _m(metrics, "ablation_neither"):
+        out += ["", "With the `offline` backend these rows can only differ through the conversation: "
+                "its scores come from its knowledge and the graph, not from its own free-form "
+                "reasoning, so skipping a reasoning stage changes what is asked, not what it "
+                "concludes. The ablation measures an LLM's use of its reasoning: run it with one, e.g. "
+                "`python -m shapegrasp.bench --suite ablation llm=gpt4`."]
     out += [""]
     out += _threshold_section(metrics)
     if main:
