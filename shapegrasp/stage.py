@@ -75,7 +75,8 @@ class Plugin(ABC):
                 raise ConfigError(f"{where}: parameter '{loc}' is not accepted: never put a secret in "
                                   f"the config; export it in an environment variable and name that "
                                   f"variable instead (e.g. api_key_env)") from None
-            raise ConfigError(f"{where}: invalid parameter '{loc}': {err.get('msg')} "
+            msg = str(err.get("msg", "")).removeprefix("Value error, ")
+            raise ConfigError(f"{where}: invalid parameter '{loc}': {msg} "
                               f"(got {err.get('input')!r})") from None
 
 
