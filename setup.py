@@ -4,14 +4,20 @@ The built-in stage implementations sit in the top-level folder `plugins/` (the d
 layout), but a generic top-level name like `plugins` must not be claimed in
 site-packages, so the folder is mapped to the package `shapegrasp_plugins`.
 """
+from pathlib import Path
+
 from setuptools import find_packages, setup
 
 packages = find_packages(include=["shapegrasp", "shapegrasp.*"])
 packages += ["shapegrasp_plugins"] + [f"shapegrasp_plugins.{p}" for p in find_packages("plugins")]
+# The Hydra configs (./conf) install as the data package `shapegrasp_conf`.
+conf_groups = sorted(str(p.relative_to("conf")).replace("/", ".") for p in Path("conf").rglob("*") if p.is_dir())
+packages += ["shapegrasp_conf"] + [f"shapegrasp_conf.{g}" for g in conf_groups]
 
 setup(
     packages=packages,
-    package_dir={"shapegrasp_plugins": "plugins"},
-    package_data={"shapegrasp": ["data/**/*", "prompts/*", "reasoning/*.yaml", "objects/data/*", "bench/data/*", "sim/assets/**/*"]},
+    package_dir={"shapegrasp_plugins": "plugins", "shapegrasp_conf": "conf"},
+    package_data={"shapegrasp": ["data/**/*", "prompts/*", "reasoning/*.yaml", "objects/data/*", "bench/data/*", "sim/assets/**/*"],
+                  **{pkg: ["*.yaml"] for pkg in ["shapegrasp_conf"] + [f"shapegrasp_conf.{g}" for g in conf_groups]}},
     include_package_data=True,
 )

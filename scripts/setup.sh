@@ -52,7 +52,7 @@ if [ ! -x .venv/bin/python ]; then
 fi
 PY=.venv/bin/python
 stamp=.venv/.shapegrasp-installed
-if [ ! -f "$stamp" ] || [ pyproject.toml -nt "$stamp" ]; then
+if [ ! -f "$stamp" ] || [ pyproject.toml -nt "$stamp" ] || [ setup.py -nt "$stamp" ]; then
   $PY -m pip install -q --upgrade pip
   $PY -m pip install -q -e ".[dev,cluster]" -c scripts/constraints.txt
   # sapien pulls in opencv-python (the GUI build, needs libGL); both wheels write cv2/.

@@ -8,6 +8,7 @@ This is the programmatic API the CLI and the benchmark share:
 """
 from __future__ import annotations
 
+import importlib.util
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterable
@@ -22,7 +23,16 @@ from .errors import ConfigError
 from .pipeline import Pipeline
 from .stage import RobotSpec, Stage, StageContext
 
-CONF_DIR = Path(__file__).resolve().parent.parent / "conf"
+def _find_conf_dir() -> Path:
+    """The Hydra config folder: ./conf, installed as the data package ``shapegrasp_conf``."""
+    spec = importlib.util.find_spec("shapegrasp_conf")
+    for loc in (spec.submodule_search_locations or []) if spec else []:
+        if (Path(loc) / "config.yaml").is_file():
+            return Path(loc)
+    return Path(__file__).resolve().parent.parent / "conf"
+
+
+CONF_DIR = _find_conf_dir()
 DISABLED = "none"
 
 
