@@ -48,6 +48,11 @@ if [ "$need_apt" -eq 1 ]; then
 fi
 
 if [ ! -x .venv/bin/python ]; then
+  python3 -c 'import sys; sys.exit(sys.version_info < (3, 10))' \
+    || { echo "setup: Python >= 3.10 is needed (python3 is $(python3 --version 2>&1))" >&2; exit 1; }
+  if ! python3 -c 'import venv, ensurepip' 2>/dev/null; then  # Debian's python3 without venv
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq python3-venv >/dev/null
+  fi
   python3 -m venv .venv
 fi
 PY=.venv/bin/python
