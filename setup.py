@@ -6,9 +6,10 @@ site-packages, so the folder is mapped to the package `shapegrasp_plugins`.
 """
 from pathlib import Path
 
-from setuptools import find_packages, setup
+from setuptools import find_namespace_packages, find_packages, setup
 
-packages = find_packages(include=["shapegrasp", "shapegrasp.*"])
+# find_namespace_packages: data folders (shapegrasp/data/sample, prompts, sim/assets) count too.
+packages = find_namespace_packages(include=["shapegrasp", "shapegrasp.*"], exclude=["*.__pycache__"])
 packages += ["shapegrasp_plugins"] + [f"shapegrasp_plugins.{p}" for p in find_packages("plugins")]
 # The Hydra configs (./conf) install as the data package `shapegrasp_conf`.
 conf_groups = sorted(str(p.relative_to("conf")).replace("/", ".") for p in Path("conf").rglob("*") if p.is_dir())
