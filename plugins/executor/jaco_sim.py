@@ -34,7 +34,11 @@ def grasp_matrix(grasp: GraspPose, observation: Observation) -> np.ndarray:
 
 @register("jaco_sim")
 class JacoSim(Executor):
-    """Kinova Jaco 2 (j2n6s300) in SAPIEN: pre-grasp above the pose, descend, close, lift, hold.
+    """Kinova Jaco 2 (j2n6s300) in SAPIEN: from home to a pre-grasp above the pose, descend, close, lift, hold.
+
+    The arm starts at its home configuration and moves to the pre-grasp (IK) on a
+    minimum-jerk joint trajectory within its joint velocity limits; an arm or hand link
+    touching the object or the table on the way is a recorded failure.
 
     Success: the object rose at least ``success_rise_m`` and the fingers still touch it at
     the end. ``touched_parts`` lists the ground-truth parts the fingers touched. An
@@ -51,7 +55,9 @@ class JacoSim(Executor):
         lift_m: float = Field(0.10, gt=0, le=0.3, description="how high to lift, m")
         grasp_depth_m: float = Field(0.02, ge=0, le=0.1,
                                      description="go this far past the planned (surface) point along the approach, m")
-        table_clearance_m: float = Field(0.004, ge=0, description="fingertips stay this far above the table, m")
+        table_clearance_m: float = Field(0.0015, ge=0, description="fingertips stay this far above the table, m")
+        approach_speed: float = Field(1.0, gt=0, le=1.0,
+                                      description="approach from home at this fraction of the joint velocity limits")
         hold_s: float = Field(1.0, ge=0, description="hold time after the lift, s")
         success_rise_m: float = Field(0.05, gt=0, description="rise that counts as a lift, m")
         ik_random_seeds: int = Field(8, ge=0, le=100, description="random IK restarts besides the fixed seeds")
@@ -70,6 +76,7 @@ class JacoSim(Executor):
         gif = self.picture_path("lift.gif") if p.gif_frames > 0 else None
         cfg = EpisodeConfig(pregrasp_m=p.pregrasp_m, lift_m=p.lift_m, grasp_depth_m=p.grasp_depth_m,
                             table_clearance_m=p.table_clearance_m, hold_s=p.hold_s,
+                            approach_speed=p.approach_speed,
                             success_rise_m=p.success_rise_m, ik_random_seeds=p.ik_random_seeds,
                             frames=p.gif_frames if gif is not None else 0)
         try:

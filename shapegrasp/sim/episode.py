@@ -1,8 +1,12 @@
-"""One simulated grasp-and-lift with the Jaco: pre-grasp, descend, close, lift, hold.
+"""One simulated grasp-and-lift with the Jaco: home, approach, descend, close, lift, hold.
 
-The arm starts at the pre-grasp configuration (10 cm above the grasp along the approach
-axis), descends along a straight line, closes the fingers, lifts 10 cm and holds. Every
-failure (no IK solution, physics blow-up) is returned as an outcome with a reason.
+The arm starts at its home configuration (``jaco.HOME``, retracted beside its base), moves
+in joint space to the pre-grasp (10 cm above the grasp along the approach axis) on a
+minimum-jerk trajectory as fast as the joint velocity limits allow, descends along a
+straight line, closes the fingers, lifts 10 cm and holds. While the fingers close the
+wrist rises with the fingertips' arc, so the pads stay where they were put (just off the
+table for a thin part lying on it). Every failure (no IK solution, a collision on the
+approach, physics blow-up) is returned as an outcome with a reason.
 """
 from __future__ import annotations
 
@@ -13,10 +17,13 @@ from typing import Any
 import numpy as np
 
 from .handle import SimulationHandle
-from .jaco import HAND_LINKS, SEEDS, Jaco, pose_error
+from .jaco import HAND_LINKS, HOME, N_ARM, SEEDS, Jaco, min_jerk, min_jerk_duration, pose_error, wrap_near
 from .jaco_urdf import DIST_LEN, FINGER_BASE_Z, FINGER_SPLAY, PINCH_Z, PROX_LEN
 
 HAND_ENTITIES = set(HAND_LINKS)
+# the fingertips' arc: while a finger turns from open towards the palm axis its tip first
+# reaches PROX_LEN * (1 - cos(splay)) further along the approach, then comes back
+TIP_DIP_M = PROX_LEN * (1.0 - np.cos(FINGER_SPLAY))
 
 
 @dataclass
@@ -26,7 +33,8 @@ class EpisodeConfig:
     pregrasp_m: float = 0.10
     lift_m: float = 0.10
     grasp_depth_m: float = 0.02  # how far past the planned (surface) point the pads go
-    table_clearance_m: float = 0.004  # fingertips stay this far above the table
+    table_clearance_m: float = 0.0015  # fingertips stay this far above the table
+    approach_speed: float = 1.0  # fraction of the joint velocity limits on the approach from home
     descend_s: float = 1.0
     close_s: float = 0.8
     lift_s: float = 1.0
@@ -36,6 +44,7 @@ class EpisodeConfig:
     waypoints: int = 8
     frames: int = 8  # GIF frames; 0 = none
     frame_size: tuple[int, int] = (200, 150)
+    home: tuple[float, ...] = tuple(HOME)
 
 
 @dataclass
@@ -52,9 +61,24 @@ class EpisodeResult:
     details: dict[str, Any] = field(default_factory=dict)
 
 
+@dataclass
+class Plan:
+    """Joint-space waypoints of an episode (arm angles, DH, rad)."""
+
+    approach: list[np.ndarray]  # home -> pre-grasp (min-jerk, two ends)
+    descent: list[np.ndarray]  # pre-grasp -> grasp
+    lift: list[np.ndarray]  # grasp -> lifted
+    raised: np.ndarray  # the grasp with the wrist TIP_DIP_M back along the approach (closing)
+
+
 def tip_extent() -> float:
     """How far the open fingertips reach beyond the pinch point along the approach axis."""
     return FINGER_BASE_Z + PROX_LEN * np.cos(FINGER_SPLAY) + DIST_LEN - PINCH_Z
+
+
+def tip_dip(prox: np.ndarray) -> float:
+    """How much further along the approach the lowest fingertip reaches than when open (proximal angles)."""
+    return float(PROX_LEN * (np.max(np.cos(FINGER_SPLAY - np.asarray(prox))) - np.cos(FINGER_SPLAY)))
 
 
 def grasp_target(T_grasp: np.ndarray, cfg: EpisodeConfig, table_top_z: float) -> tuple[np.ndarray, list[str]]:
@@ -78,11 +102,31 @@ def _flipped(T: np.ndarray) -> np.ndarray:
     return F
 
 
+def _straight(jaco: Jaco, q0: np.ndarray, T0: np.ndarray, T1: np.ndarray, n: int, seeds: list[np.ndarray],
+              table_top_z: float | None) -> list[np.ndarray] | None:
+    """IK waypoints moving the pinch frame along the straight line T0 -> T1 (same orientation)."""
+    qs = [q0]
+    for s in np.linspace(0, 1, n + 1)[1:]:
+        W = T1.copy()
+        W[:3, 3] = T0[:3, 3] + s * (T1[:3, 3] - T0[:3, 3])
+        q = jaco.ik(W, [qs[-1]] + seeds, table_top_z=table_top_z)
+        if q is None or np.max(np.abs(q - qs[-1])) > 0.6:
+            return None
+        qs.append(q)
+    return qs
+
+
+def approach_clear_of_table(jaco: Jaco, q0: np.ndarray, q1: np.ndarray, table_top_z: float, n: int = 24) -> bool:
+    """The arm's elbow, wrist and palm stay above the table all along the joint-space move q0 -> q1."""
+    return all(jaco.clear_of_table(q0 + (q1 - q0) * s, table_top_z) for s in np.linspace(0, 1, n))
+
+
 def plan(jaco: Jaco, T_grasp: np.ndarray, cfg: EpisodeConfig, rng: np.random.Generator,
-         table_top_z: float) -> tuple[list[np.ndarray], list[np.ndarray], str]:
-    """IK for pre-grasp, descent and lift waypoints. Returns (descent qs, lift qs, reason if failed)."""
+         table_top_z: float) -> tuple[Plan | None, str]:
+    """IK for pre-grasp, descent and lift waypoints and the approach from home. Returns (plan, reason if None)."""
+    home = np.asarray(cfg.home, dtype=np.float64)
     seeds = SEEDS + [rng.uniform(-np.pi, np.pi, 6) for _ in range(cfg.ik_random_seeds)]
-    best = None
+    best, why = None, "unreachable: no collision-free IK solution for the pre-grasp, descent and lift"
     # a gripper closing along x or -x is the same grasp: try both, keep the one the arm reaches best
     for T in (T_grasp, _flipped(T_grasp)):
         pre = T.copy()
@@ -90,34 +134,29 @@ def plan(jaco: Jaco, T_grasp: np.ndarray, cfg: EpisodeConfig, rng: np.random.Gen
         q_pre = jaco.ik(pre, seeds, table_top_z=table_top_z)
         if q_pre is None:
             continue
-        descent = [q_pre]
-        for s in np.linspace(0, 1, cfg.waypoints + 1)[1:]:
-            W = T.copy()
-            W[:3, 3] = pre[:3, 3] + s * (T[:3, 3] - pre[:3, 3])
-            q = jaco.ik(W, [descent[-1]] + seeds, table_top_z=table_top_z - 1.0)
-            if q is None or np.max(np.abs(q - descent[-1])) > 0.6:
-                descent = None
-                break
-            descent.append(q)
+        q_pre = wrap_near(q_pre, home)
+        if not jaco.within_limits(q_pre):
+            continue
+        descent = _straight(jaco, q_pre, pre, T, cfg.waypoints, seeds, table_top_z - 1.0)
         if descent is None:
             continue
-        lift = [descent[-1]]
-        for s in np.linspace(0, 1, cfg.waypoints + 1)[1:]:
-            W = T.copy()
-            W[2, 3] += s * cfg.lift_m
-            q = jaco.ik(W, [lift[-1]] + seeds)
-            if q is None or np.max(np.abs(q - lift[-1])) > 0.6:
-                lift = None
-                break
-            lift.append(q)
-        if lift is None:
+        up = T.copy()
+        up[2, 3] += cfg.lift_m
+        lift = _straight(jaco, descent[-1], T, up, cfg.waypoints, seeds, None)
+        raised = T.copy()
+        raised[:3, 3] -= T[:3, 2] * TIP_DIP_M
+        q_raised = jaco.ik(raised, [descent[-1]] + seeds)
+        if lift is None or q_raised is None:
             continue
-        cost = float(np.abs(np.diff(np.array(descent + lift), axis=0)).sum())
-        if best is None or cost < best[2]:
-            best = (descent, lift, cost)
+        if not approach_clear_of_table(jaco, home, q_pre, table_top_z):
+            why = "approach blocked: the arm would sweep through the table on its way from home to the pre-grasp"
+            continue
+        cost = float(np.abs(np.diff(np.array(descent + lift), axis=0)).sum() + np.abs(q_pre - home).sum())
+        if best is None or cost < best[1]:
+            best = (Plan([home, q_pre], descent, lift, q_raised), cost)
     if best is None:
-        return [], [], "unreachable: no collision-free IK solution for the pre-grasp, descent and lift"
-    return best[0], best[1], ""
+        return None, why
+    return best[0], ""
 
 
 class _Recorder:
@@ -143,10 +182,28 @@ class _Recorder:
                     parts.add(self.world.part_names[k - 1])
         return parts, links
 
+    def robot_hits(self) -> list[str]:
+        """'link -> object|table' for every arm or hand link pressing on the object or the table now."""
+        hits = set()
+        for c in self.world.scene.get_contacts():
+            names = [b.entity.name for b in c.bodies]
+            for i in (0, 1):
+                if names[i].startswith("j2n6s300_") and names[1 - i] in ("object", "table") \
+                        and any(np.linalg.norm(p.impulse) > 0 for p in c.points):
+                    hits.add(f"{names[i][len('j2n6s300_'):]} -> {names[1 - i]}")
+        return sorted(hits)
+
+
+def _path(qs: list[np.ndarray], k: int, n: int) -> np.ndarray:
+    """Waypoint interpolation at step k of n (piecewise linear through ``qs``)."""
+    x = (k + 1) / n * (len(qs) - 1)
+    i = min(int(x), len(qs) - 2)
+    return qs[i] + (x - i) * (qs[i + 1] - qs[i])
+
 
 def run_episode(handle: SimulationHandle, T_grasp: np.ndarray, cfg: EpisodeConfig | None = None,
                 render_frames: bool = True) -> EpisodeResult:
-    """Rebuild the world of ``handle``, add the arm, and try the grasp ``T_grasp`` (4x4 world)."""
+    """Rebuild the world of ``handle``, add the arm at home, and try the grasp ``T_grasp`` (4x4 world)."""
     from .camera import Camera, look_at
     from .scene_builder import build_world, pose_from_tuple
 
@@ -167,9 +224,9 @@ def run_episode(handle: SimulationHandle, T_grasp: np.ndarray, cfg: EpisodeConfi
         return EpisodeResult(False, False, "grasp pose is not finite", details=details)
     T, notes = grasp_target(T_grasp, cfg, handle.table_top_z)
     details["notes"] = notes
-    descent, lift, reason = plan(jaco, T, cfg, rng, handle.table_top_z)
+    pl, reason = plan(jaco, T, cfg, rng, handle.table_top_z)
     details["plan_s"] = round(time.perf_counter() - t0, 3)
-    if reason:
+    if pl is None:
         return EpisodeResult(False, False, reason, details=details)
 
     cam = None
@@ -181,33 +238,43 @@ def run_episode(handle: SimulationHandle, T_grasp: np.ndarray, cfg: EpisodeConfi
                      cfg.frame_size[0], cfg.frame_size[1], 55.0, name="side")
 
     dt = world.scene.get_timestep()
-    n_desc, n_close, n_lift, n_hold = (max(1, int(round(x / dt))) for x in
-                                       (cfg.descend_s, cfg.close_s, cfg.lift_s, cfg.hold_s))
-    total = n_desc + n_close + n_lift + n_hold
+    home, q_pre = pl.approach
+    approach_s = min_jerk_duration(home, q_pre, cfg.approach_speed)
+    settle_s = 0.2  # let the PD drives come to rest at the pre-grasp before descending
+    steps = {ph: max(1, int(round(x / dt))) for ph, x in (
+        ("approach", approach_s + settle_s), ("descend", cfg.descend_s), ("close", cfg.close_s),
+        ("lift", cfg.lift_s), ("hold", cfg.hold_s))}
+    total = sum(steps.values())
     frame_at = set(np.linspace(0, total - 1, cfg.frames).astype(int)) if cam is not None else set()
     # the object was at rest (asleep) when the scene rendered it: it stays so until touched
     world.body.put_to_sleep()
     z0 = float(world.body.entity_pose.p[2])
     rec = _Recorder(world, jaco)
-    jaco.teleport(descent[0], closure=0.0)
-
-    def path(qs: list[np.ndarray], k: int, n: int) -> np.ndarray:
-        x = (k + 1) / n * (len(qs) - 1)
-        i = min(int(x), len(qs) - 2)
-        return qs[i] + (x - i) * (qs[i + 1] - qs[i])
+    jaco.teleport(home, closure=0.0)
+    details.update({"start_q": np.round(jaco.arm_q(), 4).tolist(), "approach_s": round(approach_s, 3)})
+    n_app = max(1, int(round(approach_s / dt)))
 
     heights = []
     step = 0
     end_parts: set[str] = set()
     in_hand_links: set[str] = set()
-    for phase, n in (("descend", n_desc), ("close", n_close), ("lift", n_lift), ("hold", n_hold)):
+    lift = pl.lift
+    for phase, n in steps.items():
         for k in range(n):
-            if phase == "descend":
-                jaco.set_targets(path(descent, k, n), closure=0.0)
+            if phase == "approach":
+                jaco.set_targets(home + min_jerk((k + 1) / n_app) * (q_pre - home), closure=0.0)
+            elif phase == "descend":
+                jaco.set_targets(_path(pl.descent, k, n), closure=0.0)
             elif phase == "close":
-                jaco.set_targets(descent[-1], closure=min(1.0, (k + 1) / (0.6 * n)))
+                # the wrist follows the fingertips' arc back along the approach (measured finger angles)
+                f = tip_dip(jaco.robot.get_qpos()[N_ARM:N_ARM + 3]) / TIP_DIP_M
+                jaco.set_targets(pl.descent[-1] + f * (pl.raised - pl.descent[-1]),
+                                 closure=min(1.0, (k + 1) / (0.6 * n)))
+                if k == n - 1:
+                    lift = [pl.descent[-1] + f * (pl.raised - pl.descent[-1])] + pl.lift[1:]
+                    details["wrist_raised_while_closing_mm"] = round(f * TIP_DIP_M * 1000, 2)
             elif phase == "lift":
-                jaco.set_targets(path(lift, k, n), closure=1.0)
+                jaco.set_targets(_path(lift, k, n), closure=1.0)
             else:
                 jaco.set_targets(lift[-1], closure=1.0)
             jaco.compensate_gravity()
@@ -219,11 +286,20 @@ def run_episode(handle: SimulationHandle, T_grasp: np.ndarray, cfg: EpisodeConfi
                 details["blow_up_step"] = step
                 return EpisodeResult(False, True, f"physics blow-up during {phase} (object flung or NaN)",
                                      touched_parts=sorted(rec.touched), frames=frames, details=details)
+            if phase == "approach" and step % 5 == 0:
+                hits = rec.robot_hits()
+                if hits:
+                    details.update({"approach_collision_step": step, "approach_collision": hits})
+                    return EpisodeResult(False, True, "collision on the approach from home to the pre-grasp: "
+                                         + ", ".join(hits), frames=frames, details=details)
+            if phase == "approach" and k == n - 1:
+                details["pregrasp_q"] = np.round(jaco.arm_q(), 4).tolist()
+                details["pregrasp_tracking_error_m"] = round(pose_error(jaco.pinch_pose(), jaco.fk(q_pre))[0], 4)
             if phase == "descend" and step % 5 == 0:
                 hit = rec.object_contacts()[1]
                 if hit:
                     details.setdefault("hit_during_descent", sorted(hit))
-            if phase != "descend" and step % 5 == 0:
+            if phase not in ("approach", "descend") and step % 5 == 0:
                 parts, links = rec.object_contacts()
                 rec.touched |= parts
                 if phase == "hold" and k >= n - 25:

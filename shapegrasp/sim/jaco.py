@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from .jaco_urdf import ASSET, DIST_LIMIT, EFFORT, LIMITS, PROX_LIMIT
+from .jaco_urdf import ASSET, DIST_LIMIT, EFFORT, LIMITS, PROX_LIMIT, VELOCITY
 
 N_ARM = 6
 PINCH_LINK = "j2n6s300_pinch"
@@ -23,6 +23,33 @@ HAND_LINKS = FINGER_LINKS + ("j2n6s300_end_effector",)
 SEEDS = [np.array(s, dtype=float) for s in (
     [3.0, 2.4, -3.1, 3.4, 2.3, 0.0], [3.0, 2.6, -2.6, 3.4, 2.0, 0.0],
     [0.0, 0.5, -0.8, 0.5, 1.5, 0.0], [3.0, 2.0, -3.6, 3.2, 2.6, 0.0])]
+# Kinova's "home" (retracted) position of the j2n6s300, Kinova angles (275, 167.5, 57.5, 240, 82.5, 75) deg,
+# in DH angles: the hand hangs beside the base, ~30 cm above the table, outside the overhead camera's view
+HOME = np.radians([180.0, 77.5, -212.5, -120.0, 82.5, 75.0])
+CONTINUOUS = (0, 3, 4, 5)  # joints without end stops
+
+
+def wrap_near(q: np.ndarray, ref: np.ndarray) -> np.ndarray:
+    """``q`` with its continuous joints turned by whole turns to lie within pi of ``ref`` (same pose)."""
+    q = np.array(q, dtype=np.float64)
+    for j in CONTINUOUS:
+        q[j] = ref[j] + (q[j] - ref[j] + np.pi) % (2 * np.pi) - np.pi
+    return q
+
+
+def min_jerk(s: np.ndarray | float) -> np.ndarray | float:
+    """Quintic (minimum-jerk) time scaling: 0 -> 1 with zero velocity and acceleration at both ends."""
+    s = np.clip(s, 0.0, 1.0)
+    return s ** 3 * (10 - 15 * s + 6 * s ** 2)
+
+
+def min_jerk_duration(q0: np.ndarray, q1: np.ndarray, speed: float = 1.0, minimum: float = 0.5) -> float:
+    """Shortest duration of a min-jerk move q0 -> q1 that keeps every joint within ``speed`` x its limit.
+
+    A quintic's peak velocity is 15/8 of its mean velocity.
+    """
+    dq = np.abs(np.asarray(q1, dtype=np.float64) - np.asarray(q0, dtype=np.float64))
+    return max(minimum, float(np.max(1.875 * dq / (np.asarray(VELOCITY) * speed))))
 
 
 @dataclass
