@@ -1,7 +1,7 @@
 """Scene `sim`: a SAPIEN table with one catalog object, seen by an overhead RGB-D camera."""
 from __future__ import annotations
 
-from typing import Any, ClassVar
+from typing import Any, ClassVar, Literal
 
 import cv2
 import numpy as np
@@ -31,9 +31,13 @@ class SimScene(SceneSource):
     """Renders one object from the catalog on a table in SAPIEN (CPU physics, Vulkan rendering).
 
     The object is placed with a seeded random yaw and offset and settles under gravity;
-    the frame gives RGB, metric depth (with seeded Gaussian noise), the exact object mask
-    and per-pixel ground-truth part labels. The ``simulation`` output lets an executor
-    rebuild the same world.
+    the frame gives RGB, metric depth, the exact object mask and per-pixel ground-truth
+    part labels. The depth is what a passive stereo sensor would report
+    (``depth_model: stereo``, :class:`shapegrasp.sim.camera.StereoSensor`): pixels of
+    glossy, metal and glass parts go missing by material, glass may show the table behind
+    it, the background beside near edges is occluded; then seeded Gaussian range noise.
+    ``depth_model: ideal`` gives the renderer's depth (plus the noise). The ``simulation``
+    output lets an executor rebuild the same world.
     """
 
     outputs: ClassVar[dict[str, type]] = {"observation": Observation, "simulation": SimulationHandle}
@@ -51,6 +55,17 @@ class SimScene(SceneSource):
         camera_tilt_deg: float = Field(10.0, ge=0, le=45, description="camera tilt from straight down, degrees")
         depth_noise_m: float = Field(0.001, ge=0,
                                      description="depth noise std at the camera height (grows with z^2), m")
+        depth_model: Literal["stereo", "ideal"] = Field(
+            "stereo", description="stereo: passive-stereo failures by material and at edges; ideal: rendered depth")
+        dropout_glossy: float = Field(0.1, ge=0, le=1, description="stereo: share of glossy pixels without depth")
+        dropout_metal: float = Field(0.4, ge=0, le=1, description="stereo: share of polished-metal pixels without depth")
+        dropout_glass: float = Field(0.8, ge=0, le=1, description="stereo: share of glass pixels without depth")
+        glass_see_through: float = Field(0.5, ge=0, le=1,
+                                         description="stereo: share of the other glass pixels reading the table behind")
+        stereo_baseline_m: float = Field(0.02, ge=0, le=0.5,
+                                         description="stereo: baseline, m (occlusion band at edges; 0 = none)")
+        dropout_blob_px: float = Field(2.0, ge=0, le=20,
+                                       description="stereo: size of the failure blobs, pixels (0 = single pixels)")
         max_offset_m: float = Field(0.03, ge=0, le=0.2, description="largest random x/y offset of the object, m")
         random_yaw: bool = Field(True, description="rotate the object by a random yaw")
         n_in_points: int = Field(1, ge=1, le=10, description="in-points placed inside the object's mask")
@@ -88,7 +103,9 @@ class SimScene(SceneSource):
         if not mask.any():
             raise StageError(f"the object {spec.object_id!r} is not visible from the camera; "
                              f"reduce scene.max_offset_m or raise scene.camera_height_m")
-        depth = frame.depth
+        depth, sensor_counts = frame.depth, {}
+        if p.depth_model == "stereo":
+            depth, sensor_counts = self._stereo(frame.depth, part_ids, spec, cam, c2w, handle.table_top_z, seed)
         if p.depth_noise_m > 0:
             noise_rng = np.random.default_rng([seed, 1])
             scale = (np.nan_to_num(depth, nan=0.0) / p.camera_height_m) ** 2
@@ -101,11 +118,24 @@ class SimScene(SceneSource):
                                                                           enumerate(spec.part_names())},
                                           object_id=spec.object_id),
             source={"simulator": "sapien", "object_id": spec.object_id, "seed": seed,
-                    "object_pose": list(handle.object_pose), "accepted_parts": handle.accepted_parts})
+                    "object_pose": list(handle.object_pose), "accepted_parts": handle.accepted_parts,
+                    "depth_model": p.depth_model, **sensor_counts})
         path = self.picture_path("sim_rgb.png")
         if path is not None:
             cv2.imwrite(str(path), cv2.cvtColor(frame.rgb, cv2.COLOR_RGB2BGR))
         return {"observation": obs, "simulation": handle}
+
+    def _stereo(self, depth, part_ids, spec, cam, c2w, table_top_z: float, seed: int):
+        from shapegrasp.sim.camera import StereoSensor, stereo_depth
+        from shapegrasp.sim.object_spec import MATERIALS
+
+        p = self.params
+        sensor = StereoSensor(dropout_glossy=p.dropout_glossy, dropout_metal=p.dropout_metal,
+                              dropout_glass=p.dropout_glass, glass_see_through=p.glass_see_through,
+                              baseline_m=p.stereo_baseline_m, blob_px=p.dropout_blob_px)
+        material_of_part = np.array([0] + [MATERIALS.index(part.material) for part in spec.parts])
+        return stereo_depth(depth, material_of_part[part_ids], sensor, intrinsics=cam.intrinsics,
+                            camera_to_world=c2w, table_top_z=table_top_z, rng=np.random.default_rng([seed, 2]))
 
     def _object(self, seed: int):
         try:

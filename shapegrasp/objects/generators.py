@@ -5,6 +5,12 @@ Each builder takes a seeded ``numpy.random.Generator``, the category's colour pa
 and returns the parts in the object frame (long axis along x, z up). Dimensions are drawn
 from ranges around real objects' sizes; the parts meant to be grasped stay narrower than
 the 8.5 cm a Jaco three-finger hand opens.
+
+Each part also gets the surface material a person would expect of it: ``MATERIALS`` per
+category and part, or, where a palette mixes finishes (a steel or an enamelled saucepan),
+the palette's ``<part>_finish`` list next to its colours. Glazed ceramic and shiny plastic
+are glossy; steel blades, shafts and pans polished metal; bottles, bulbs and lenses glass;
+wood, rubber, matte plastic and plants matte.
 """
 from __future__ import annotations
 
@@ -13,7 +19,7 @@ from typing import Callable
 
 import numpy as np
 
-from shapegrasp.sim.object_spec import PartSpec
+from shapegrasp.sim.object_spec import Material, PartSpec
 
 from .primitives import box, capsule, cylinder, frustum, jitter, prism
 
@@ -23,17 +29,52 @@ Z = (0.0, 0.0, 1.0)
 
 BUILDERS: dict[str, Builder] = {}
 
+# category -> part name -> material; parts not listed stay matte.
+MATERIALS: dict[str, dict[str, Material]] = {
+    "mug": {"body": "glossy", "handle": "glossy"},  # glazed ceramic
+    "hammer": {"head": "metal"},  # steel head; wooden / rubber / fibreglass handle
+    "screwdriver": {"handle": "glossy", "shaft": "metal"},  # acetate handle, chrome shaft
+    "soldering iron": {"barrel": "metal", "tip": "metal"},  # stainless barrel, plated tip
+    "wire cutter": {"jaw": "metal", "pivot": "metal"},  # steel jaws; plastic-dipped handles
+    "sunglasses": {"lens": "glass", "frame": "glossy", "bridge": "glossy", "arm": "glossy",
+                   "ear hook": "glossy"},  # tinted lenses in a plastic frame
+    "knife": {"blade": "metal"},
+    "wine bottle": {"body": "glass", "shoulder": "glass", "neck": "glass"},  # cork stays matte
+    "saucepan": {"lid": "metal"},  # body: palette body_finish
+    "spatula": {},  # head: palette head_finish
+    "light bulb": {"glass": "glass", "base": "metal"},  # screw base and black-glass insulator
+}
+
+
+def with_materials(parts: list[PartSpec], table: dict[str, Material]) -> list[PartSpec]:
+    """The parts with the materials of ``table`` (part name -> material) set; others unchanged."""
+    return [p.model_copy(update={"material": table[p.name]}) if p.name in table else p for p in parts]
+
 
 def builder(category: str) -> Callable[[Builder], Builder]:
+    """Register a category's builder; the parts it returns get the category's ``MATERIALS``."""
     def deco(fn: Builder) -> Builder:
-        BUILDERS[category] = fn
+        table = MATERIALS.get(category, {})
+
+        def build(rng: np.random.Generator, palette: Palette, **style) -> list[PartSpec]:
+            return with_materials(fn(rng, palette, **style), table)
+
+        build.__name__, build.__doc__ = fn.__name__, fn.__doc__
+        BUILDERS[category] = build
         return fn
     return deco
 
 
-def _pick(rng: np.random.Generator, palette: Palette, key: str) -> tuple[float, float, float]:
+def _pick_finish(rng: np.random.Generator, palette: Palette, key: str) -> tuple[tuple[float, float, float], Material]:
+    """A jittered colour of ``palette[key]`` and its finish (``palette[key + '_finish']``, same order)."""
     choices = palette[key]
-    return jitter(rng, tuple(choices[int(rng.integers(len(choices)))]))
+    i = int(rng.integers(len(choices)))
+    finishes = palette.get(f"{key}_finish") or ["matte"] * len(choices)
+    return jitter(rng, tuple(choices[i])), finishes[i]  # type: ignore[return-value]
+
+
+def _pick(rng: np.random.Generator, palette: Palette, key: str) -> tuple[float, float, float]:
+    return _pick_finish(rng, palette, key)[0]
 
 
 @builder("mug")
@@ -151,12 +192,11 @@ def knife(rng: np.random.Generator, palette: Palette) -> list[PartSpec]:
 def spatula(rng: np.random.Generator, palette: Palette) -> list[PartSpec]:
     u = rng.uniform
     lh, lhead, whead = u(0.15, 0.19), u(0.07, 0.09), u(0.028, 0.038)
-    return [
-        box("handle", (lh / 2, 0, 0.007), (lh / 2, 0.010, 0.007), _pick(rng, palette, "handle"),
-            density=700),
-        box("head", (lh + lhead / 2 - 0.004, 0, 0.0015), (lhead / 2 + 0.004, whead, 0.0015),
-            _pick(rng, palette, "head"), density=1400),
-    ]
+    handle = box("handle", (lh / 2, 0, 0.007), (lh / 2, 0.010, 0.007), _pick(rng, palette, "handle"),
+                 density=700)
+    head_color, head_finish = _pick_finish(rng, palette, "head")
+    return [handle, box("head", (lh + lhead / 2 - 0.004, 0, 0.0015), (lhead / 2 + 0.004, whead, 0.0015),
+                        head_color, density=1400).model_copy(update={"material": head_finish})]
 
 
 @builder("wine bottle")
@@ -180,9 +220,10 @@ def saucepan(rng: np.random.Generator, palette: Palette) -> list[PartSpec]:
     u = rng.uniform
     r, h, lh = u(0.07, 0.09), u(0.07, 0.09), u(0.16, 0.20)
     rk = u(0.012, 0.016)
-    steel, dark = _pick(rng, palette, "body"), _pick(rng, palette, "handle")
+    (pan, pan_finish), dark = _pick_finish(rng, palette, "body"), _pick(rng, palette, "handle")
     return [
-        cylinder("body", (0, 0, h / 2), r, h / 2, steel, axis=Z, density=600),
+        cylinder("body", (0, 0, h / 2), r, h / 2, pan, axis=Z, density=600).model_copy(
+            update={"material": pan_finish}),
         cylinder("lid", (0, 0, h + 0.003), r + 0.003, 0.003, _pick(rng, palette, "lid"), axis=Z,
                  density=1500),
         cylinder("knob", (0, 0, h + 0.006 + 0.01), rk, 0.01, dark, axis=Z, density=900),

@@ -91,3 +91,103 @@ class Camera:
         z[~hit] = np.nan
         seg = self.cam.get_picture("Segmentation")[..., 0].astype(np.int32)
         return Frame(rgb=rgb, depth=z, shape_ids=seg)
+
+
+@dataclass(frozen=True)
+class StereoSensor:
+    """A passive stereo depth sensor (like the paper's Oak-D SR: 2 cm baseline, no projector).
+
+    Block-matching stereo finds a pixel's depth by matching a small window between the
+    left and right images; it fails where the two views do not see the same texture:
+
+    - specular surfaces show each camera a different reflection, so highlights do not
+      match and the left-right consistency check rejects the pixel. ``dropout_glossy``
+      (glazed ceramic, shiny plastic: small highlights) and ``dropout_metal`` (polished
+      metal: mostly mirror-like) are the shares of such a surface's pixels left without
+      depth;
+    - transparent surfaces carry no texture of their own: the views match the background
+      seen through them, or inconsistent reflections. ``dropout_glass`` of a glass
+      surface's pixels get no depth, and of the rest ``glass_see_through`` report the
+      depth of the table behind the glass;
+    - matte surfaces are matched (the simulation draws them untextured, a passive sensor
+      would need texture; that failure is not modelled);
+    - at a depth edge the background next to the near surface is hidden from the second
+      camera (occlusion): with the baseline along the image rows, a band of
+      ``f * baseline * (1/z_near - 1/z_far)`` pixels left of each near edge has no match.
+
+    Matching works on windows and the sensor filters its disparity, so failures come in
+    blobs of about ``blob_px`` pixels, not as single pixels. The numbers are a sensor
+    model (the order seen on specular and transparent objects with passive stereo), not
+    tuned to the benchmark.
+    """
+
+    dropout_glossy: float = 0.1
+    dropout_metal: float = 0.4
+    dropout_glass: float = 0.8
+    glass_see_through: float = 0.5
+    baseline_m: float = 0.02
+    blob_px: float = 2.0
+
+    def dropout(self, material: str) -> float:
+        return {"glossy": self.dropout_glossy, "metal": self.dropout_metal,
+                "glass": self.dropout_glass}.get(material, 0.0)
+
+
+def plane_depth(intrinsics: CameraIntrinsics, camera_to_world: np.ndarray, shape: tuple[int, int],
+                plane_z: float) -> np.ndarray:
+    """(H, W) camera depth at which each pixel's ray meets the world plane z = ``plane_z`` (NaN if never)."""
+    h, w = shape
+    u, v = np.meshgrid(np.arange(w, dtype=np.float64), np.arange(h, dtype=np.float64))
+    rays = np.stack([(u - intrinsics.cx) / intrinsics.fx, (v - intrinsics.cy) / intrinsics.fy, np.ones_like(u)], -1)
+    T = np.asarray(camera_to_world, dtype=np.float64)
+    dz = rays @ T[2, :3]  # world z component of each ray (camera depth 1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        z = (plane_z - T[2, 3]) / dz
+    return np.where(np.isfinite(z) & (z > 0), z, np.nan).astype(np.float32)
+
+
+def occlusion_band(depth: np.ndarray, fx: float, baseline_m: float) -> np.ndarray:
+    """(H, W) share of each pixel hidden from the right camera of a horizontal stereo pair
+    (the left camera is the reference): 0 on open surfaces, up to 1 beside near edges."""
+    disparity = fx * baseline_m / np.where(np.isfinite(depth) & (depth > 0), depth, np.inf)
+    h, w = depth.shape
+    x_right = np.arange(w, dtype=np.float64)[None, :] - disparity  # where each pixel lands in the right image
+    nearest_right = np.minimum.accumulate(x_right[:, ::-1], axis=1)[:, ::-1]
+    further = np.concatenate([nearest_right[:, 1:], np.full((h, 1), np.inf)], axis=1)
+    return np.clip(x_right - further + 1.0, 0.0, 1.0)
+
+
+def _blob_uniform(rng: np.random.Generator, shape: tuple[int, int], blob_px: float) -> np.ndarray:
+    """Uniform(0, 1) values per pixel, correlated over about ``blob_px`` pixels."""
+    from scipy.ndimage import gaussian_filter
+    from scipy.special import ndtr
+
+    g = rng.standard_normal(shape)
+    if blob_px > 0:
+        g = gaussian_filter(g, blob_px, mode="wrap")
+        g /= max(float(g.std()), 1e-12)
+    return ndtr(g)
+
+
+def stereo_depth(depth: np.ndarray, materials: np.ndarray, sensor: StereoSensor, *,
+                 intrinsics: CameraIntrinsics, camera_to_world: np.ndarray, table_top_z: float,
+                 rng: np.random.Generator) -> tuple[np.ndarray, dict[str, int]]:
+    """What ``sensor`` reports for the ideal ``depth`` (metres, NaN = nothing hit), given each
+    pixel's material (``materials``: (H, W) indices into ``MATERIALS``).
+
+    Returns the depth (NaN where the sensor has none) and pixel counts of each effect.
+    """
+    from .object_spec import MATERIALS
+
+    out = np.array(depth, dtype=np.float32, copy=True)
+    shape = out.shape
+    p_drop = np.array([sensor.dropout(m) for m in MATERIALS])[materials]
+    drop = _blob_uniform(rng, shape, sensor.blob_px) < p_drop
+    glass = materials == MATERIALS.index("glass")
+    through = glass & ~drop & (_blob_uniform(rng, shape, sensor.blob_px) < sensor.glass_see_through)
+    occluded = rng.random(shape) < occlusion_band(depth, intrinsics.fx, sensor.baseline_m)
+    table = plane_depth(intrinsics, camera_to_world, shape, table_top_z)
+    out[through] = table[through]
+    out[drop | occluded] = np.nan
+    return out, {"material_dropout_px": int(drop.sum()), "see_through_px": int((through & ~occluded).sum()),
+                 "occluded_px": int((occluded & ~drop).sum())}

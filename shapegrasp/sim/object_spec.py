@@ -2,16 +2,20 @@
 
 An object is a list of rigid parts glued together. Each part is a box, cylinder or
 capsule (or a convex mesh given by vertices), has a semantic name ("handle", "blade"),
-a pose relative to the object frame (z up, object resting on z = 0), an RGB colour and a
-density. The simulator builds one rigid body with one collision/visual shape per part
-and labels each part's pixels in the segmentation image, so metrics can tell which part
-a pixel (and a finger contact) belongs to.
+a pose relative to the object frame (z up, object resting on z = 0), an RGB colour, a
+density and a surface material (what the simulated stereo depth sensor makes of it, see
+:mod:`shapegrasp.sim.camera`). The simulator builds one rigid body with one
+collision/visual shape per part and labels each part's pixels in the segmentation image,
+so metrics can tell which part a pixel (and a finger contact) belongs to.
 """
 from __future__ import annotations
 
-from typing import Literal
+from typing import Literal, get_args
 
 from pydantic import BaseModel, ConfigDict, Field
+
+Material = Literal["matte", "glossy", "metal", "glass"]
+MATERIALS: tuple[str, ...] = get_args(Material)
 
 
 class PartSpec(BaseModel):
@@ -28,6 +32,9 @@ class PartSpec(BaseModel):
     rotation_xyzw: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0)
     color: tuple[float, float, float] = (0.5, 0.5, 0.5)  # RGB in 0..1
     density: float = 500.0  # kg/m^3
+    material: Material = Field(
+        "matte", description="surface finish, for the depth sensor model: matte (wood, rubber, "
+                             "plastic), glossy (glazed ceramic, lacquer), metal (polished), glass")
 
 
 class ObjectSpec(BaseModel):

@@ -7,7 +7,8 @@
 # given to the pipeline), name (optional: what a person calls this one, default the
 # category), style (optional keyword options of the generator), friction (optional).
 
-palettes:   # category -> part -> list of plausible RGB colours (0..1)
+palettes:   # category -> part -> list of plausible RGB colours (0..1); <part>_finish: each
+            # colour's surface material where they differ (steel vs enamel), same order
   mug:
     body: [[0.85, 0.12, 0.12], [0.95, 0.95, 0.93], [0.15, 0.35, 0.75], [0.1, 0.55, 0.3], [0.95, 0.8, 0.2]]
     handle: [[0.85, 0.7, 0.2], [0.95, 0.95, 0.93]]
@@ -33,11 +34,13 @@ palettes:   # category -> part -> list of plausible RGB colours (0..1)
   spatula:
     handle: [[0.65, 0.45, 0.25], [0.1, 0.1, 0.1], [0.9, 0.3, 0.1]]
     head: [[0.12, 0.12, 0.12], [0.78, 0.78, 0.8], [0.85, 0.25, 0.15]]
+    head_finish: [matte, metal, matte]     # nylon, stainless steel, silicone
   wine bottle:
     glass: [[0.1, 0.35, 0.15], [0.25, 0.12, 0.05], [0.12, 0.12, 0.1]]
     cork: [[0.75, 0.6, 0.4], [0.55, 0.05, 0.1]]
   saucepan:
     body: [[0.75, 0.75, 0.78], [0.2, 0.2, 0.22], [0.7, 0.15, 0.1]]
+    body_finish: [metal, glossy, glossy]   # polished steel, non-stick coating, enamel
     lid: [[0.8, 0.8, 0.83], [0.6, 0.65, 0.7]]
     handle: [[0.1, 0.1, 0.1], [0.35, 0.2, 0.1]]
   flower:
