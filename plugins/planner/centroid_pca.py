@@ -1,9 +1,11 @@
 """Grasp planner `centroid_pca`: top-down grasp at the part's centre, closing across its principal axis.
 
-Paper Sec. III-D, SPEC step 9. For the best-ranked node: the object points whose pixel lies
-in the node's outline -> robust centre and principal axis on the support plane -> a
-top-down grasp (approach along -n, into the table) whose fingers close across the axis,
-with the opening checked against the gripper.
+Paper Sec. III-D, SPEC step 9. For the best-ranked node: every object pixel in the node's
+outline, placed on the support plane (its measured 3D point, or for a pixel without depth
+its camera ray cut by the plane lifted to the nearest measured pixel's height) -> robust
+centre and principal axis on the support plane -> a top-down grasp (approach along -n,
+into the table) whose fingers close across the axis, with the opening checked against
+the gripper.
 """
 from __future__ import annotations
 
@@ -12,11 +14,13 @@ from dataclasses import dataclass
 import numpy as np
 from pydantic import Field
 
-from shapegrasp.artifacts import GraspPose, ObjectPoints, Observation, PartReasoning, ShapeGraph, ShapeNode
-from shapegrasp.errors import StageError
+from shapegrasp.artifacts import (GraspPose, ObjectMask, ObjectPoints, Observation, PartReasoning, ShapeGraph,
+                                  ShapeNode)
+from shapegrasp.errors import InputError, StageError
 from shapegrasp.registry import register
 from shapegrasp.shapes.metric import (SupportFrame, pixel_footprints, principal_extents, support_frame,
                                      weighted_median)
+from shapegrasp.shapes.plane_rays import nearest_measured, ray_plane_points
 from shapegrasp.shapes.primitives import image_angle
 from shapegrasp.shapes.raster import pixels_inside, polygon_mask
 from shapegrasp.stages import GraspPlanner
@@ -30,7 +34,10 @@ class _Candidate:
     major: np.ndarray  # principal axis, camera frame
     part_width: float
     part_length: float
-    n_points: int
+    n_points: int  # valid 3D points inside the part
+    n_pixels: int  # object pixels inside the part (with or without depth)
+    n_used: int  # in-plane samples the geometry came from
+    depth_note: str
 
 
 @register("centroid_pca")
@@ -48,7 +55,18 @@ class CentroidPCAPlanner(GraspPlanner):
     ``robot.grasp_margin_cm``. A part wider than ``robot.gripper_max_width_cm`` is not
     feasible; with ``fallback_to_next`` the next node of the ranking is tried, and every
     node passed over is listed in ``tried`` with its reason.
+
+    Missing depth (stereo holes on glossy, metal, glass parts): with ``use_all_pixels`` and a
+    support plane, the in-plane samples are ALL the part's object pixels (node outline x
+    object mask; without a mask, the outline's object points plus its pixels without
+    depth), not only those with depth: a pixel with a valid point contributes that point,
+    one without gets the height of the nearest measured pixel of the part and the point
+    where its camera ray meets the support plane lifted to that height. The top height
+    still comes from the valid points, and a part needs ``min_points`` of them.
     """
+
+    inputs = {**GraspPlanner.inputs, "mask": ObjectMask}
+    optional_inputs = frozenset({"mask"})
 
     class Params(GraspPlanner.Params):
         fallback_to_next: bool = Field(True, description=(
@@ -60,9 +78,12 @@ class CentroidPCAPlanner(GraspPlanner):
             "points this close below the top (cm) give the in-plane centre; 0 = use all points"))
         extent_trim: float = Field(0.02, ge=0, lt=0.5, description=(
             "quantile trimmed at each end when measuring the part's width across its axis"))
+        use_all_pixels: bool = Field(True, description=(
+            "take the in-plane geometry from all the part's pixels (those without depth placed on the "
+            "support plane at the nearest measured height), not only those with valid depth"))
 
     def run(self, observation: Observation, graph: ShapeGraph, reasoning: PartReasoning,
-            object_points: ObjectPoints) -> GraspPose:
+            object_points: ObjectPoints, mask: ObjectMask | None = None) -> GraspPose:
         if not reasoning.ranking:
             raise StageError("the reasoner ranked no nodes; nothing to grasp")
         unknown = [n for n in reasoning.ranking if n not in graph.node_ids]
@@ -79,7 +100,7 @@ class CentroidPCAPlanner(GraspPlanner):
         for node_id in order:
             node = graph.node(node_id)
             label = reasoning.labels.get(node_id) or node.label
-            cand = self._candidate(node, observation, object_points, frame)
+            cand = self._candidate(node, observation, object_points, frame, mask)
             if cand is None:
                 reason = f"fewer than {self.params.min_points} valid 3D points inside the part"
                 if not self.params.fallback_to_next:
@@ -114,17 +135,32 @@ class CentroidPCAPlanner(GraspPlanner):
                                  f"gripper; returning the best-ranked measurable node {cand.node.id}"])
 
     def _candidate(self, node: ShapeNode, observation: Observation, object_points: ObjectPoints,
-                   frame: SupportFrame) -> _Candidate | None:
+                   frame: SupportFrame, mask: ObjectMask | None) -> _Candidate | None:
         pts = np.asarray(object_points.points, dtype=np.float64)
         if len(pts) == 0:
             return None
+        pix = np.asarray(object_points.pixels).reshape(-1, 2)
         region = polygon_mask(node.polygon_px, observation.height, observation.width)
-        sel = pixels_inside(object_points.pixels, region) & np.isfinite(pts).all(axis=1) & (pts[:, 2] > 0)
-        pts = pts[sel]
-        if len(pts) < self.params.min_points:
+        sel = pixels_inside(pix, region) & np.isfinite(pts).all(axis=1) & (pts[:, 2] > 0)
+        pts, pix = pts[sel], pix[sel]
+        n_valid = int(len(pts))
+        if n_valid < self.params.min_points:
             return None
         heights = frame.heights(pts)
         top = float(np.quantile(heights, self.params.top_quantile))
+        extra = self._pixels_without_points(region, object_points, observation, mask)
+        n_pixels, how = n_valid + len(extra), "no part pixel lacked depth"
+        if len(extra) and not frame.from_plane:
+            how = "geometry from the valid points only (no support plane to place the others on)"
+        elif len(extra) and not self.params.use_all_pixels:
+            how = "geometry from the valid points only (planner.use_all_pixels=false)"
+        elif len(extra):
+            # a hole's height: that of the nearest measured pixel of the part (its top on a flat top)
+            h_extra = nearest_measured(extra, pix, heights)
+            p_extra, ok = ray_plane_points(extra, observation.intrinsics, frame, h_extra)
+            pts = np.concatenate([pts, p_extra[ok]])
+            heights = np.concatenate([heights, h_extra[ok]])
+            how = f"the other {int(ok.sum())} placed on the support plane at the nearest measured pixel's height"
         coords = frame.coords(pts)
         band = self.params.top_band_cm / 100.0
         near_top = heights >= top - band if band > 0 else np.ones(len(pts), bool)
@@ -144,7 +180,37 @@ class CentroidPCAPlanner(GraspPlanner):
         y_axis = np.cross(approach, closing)
         rot = np.column_stack([closing, y_axis, approach])
         return _Candidate(node=node, position=position, rotation=rot, major=major,
-                          part_width=ext.width, part_length=ext.length, n_points=int(len(pts)))
+                          part_width=ext.width, part_length=ext.length, n_points=n_valid,
+                          n_pixels=n_pixels, n_used=int(len(pts)),
+                          depth_note=(f"{n_valid} of the part's {n_pixels} pixels "
+                                      f"({100.0 * n_valid / max(n_pixels, 1):.0f} %) had valid depth; {how}"))
+
+    @staticmethod
+    def _pixels_without_points(region: np.ndarray, object_points: ObjectPoints, observation: Observation,
+                               mask: ObjectMask | None) -> np.ndarray:
+        """(K, 2) u, v: the part's object pixels that have no object point.
+
+        With the object mask: the outline's mask pixels. Without: the outline's pixels whose
+        depth is missing (or below the confidence threshold), since a pixel with valid depth
+        but no object point is background (the table inside a ring-shaped part's outline)."""
+        h, w = region.shape
+        has_point = np.zeros((h, w), bool)
+        pix = np.asarray(object_points.pixels).reshape(-1, 2).astype(np.int64)
+        ok = (pix[:, 0] >= 0) & (pix[:, 0] < w) & (pix[:, 1] >= 0) & (pix[:, 1] < h)
+        has_point[pix[ok, 1], pix[ok, 0]] = True
+        if mask is not None:
+            if mask.mask.shape != (h, w):
+                raise InputError(f"the object mask is {mask.mask.shape[1]}x{mask.mask.shape[0]} but the image is "
+                                 f"{w}x{h}; give a mask of the image's size")
+            obj = mask.mask
+        else:
+            depth = observation.depth
+            with np.errstate(invalid="ignore"):
+                obj = ~np.isfinite(depth) | (depth <= 0)
+                if observation.confidence is not None and observation.confidence_threshold is not None:
+                    obj |= np.asarray(observation.confidence) < observation.confidence_threshold
+        v, u = np.nonzero(region & obj & ~has_point)
+        return np.stack([u, v], axis=1).astype(np.int64)
 
     def _pose(self, cand: _Candidate, label: str | None, observation: Observation, margin: float,
               max_w: float, *, feasible: bool, tried: list[dict], notes: list[str]) -> GraspPose:
@@ -163,8 +229,8 @@ class CentroidPCAPlanner(GraspPlanner):
             t = np.asarray(observation.camera_to_world, dtype=np.float64)
             pos_w = tuple(float(x) for x in t[:3, :3] @ cand.position + t[:3, 3])
             rot_w = (t[:3, :3] @ cand.rotation).tolist()
-        notes = notes + [f"{cand.n_points} points; part {cand.part_length * 100:.1f} cm long, "
-                         f"{cand.part_width * 100:.1f} cm wide"]
+        notes = notes + [cand.depth_note, f"{cand.n_points} points; part {cand.part_length * 100:.1f} cm long, "
+                                     f"{cand.part_width * 100:.1f} cm wide"]
         return GraspPose(node_id=cand.node.id, label=label, pixel=(float(pixel[0]), float(pixel[1])),
                          position_camera_m=tuple(float(x) for x in cand.position),
                          rotation_camera=cand.rotation.tolist(), yaw_deg=round(yaw, 3), width_m=float(width),

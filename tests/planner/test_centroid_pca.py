@@ -9,6 +9,7 @@ from shapegrasp.artifacts import PartReasoning
 from shapegrasp.builder import build_plugin
 from shapegrasp.errors import StageError
 from shapegrasp.shapes.primitives import image_angle
+from shapegrasp.shapes.raster import pixels_inside, polygon_mask
 from shapegrasp.shapes.synthetic import FlatPart, rectangle_m, render_flat_parts
 from shapegrasp.stage import RobotSpec, StageContext
 
@@ -179,3 +180,102 @@ def test_margin_capped_at_the_gripper_width_is_noted(tmp_path):
     _, g = plan(ctx, scene, lambda graph: graph.node_ids)
     assert g.feasible and g.width_m == pytest.approx(0.025)
     assert any("capped" in n for n in g.notes)
+
+
+def _drop_depth_in_blobs(scene, fraction, seed=0, radius=1.5):
+    """The scene with ``fraction`` of its object pixels' depth gone in ~2 px blobs (as a passive
+    stereo camera loses it on glossy or metal surfaces): NaN in the depth image, no object point."""
+    obs, o = scene.observation, scene.object_points
+    rng = np.random.default_rng(seed)
+    h, w = obs.height, obs.width
+    obj = np.zeros((h, w), bool)
+    obj[o.pixels[:, 1], o.pixels[:, 0]] = True
+    gone = np.zeros((h, w), bool)
+    vv, uu = np.mgrid[0:h, 0:w]
+    target = fraction * obj.sum()
+    while (gone & obj).sum() < target:
+        u, v = o.pixels[rng.integers(len(o.pixels))]
+        gone |= (uu - u) ** 2 + (vv - v) ** 2 <= radius ** 2
+    gone &= obj
+    depth = obs.depth.copy()
+    depth[gone] = np.nan
+    keep = ~gone[o.pixels[:, 1], o.pixels[:, 0]]
+    holed = o.model_copy(update={"points": o.points[keep], "pixels": o.pixels[keep],
+                                 "n_invalid": o.n_invalid + int(gone.sum())})
+    return obs.model_copy(update={"depth": depth}), holed, int(gone.sum())
+
+
+def _plan_on(ctx, scene, observation, object_points, with_mask, **over):
+    graph = stage(ctx, "graph", "shape_graph").run(observation=scene.observation, mask=scene.mask,
+                                                   object_points=scene.object_points, parts=scene.parts)
+    reasoning = PartReasoning(labels={}, scores={n: 1.0 for n in graph.node_ids}, ranking=graph.node_ids,
+                              backend="test")
+    extra = {"mask": scene.mask} if with_mask else {}
+    return stage(ctx, "planner", "centroid_pca", **over).run(observation=observation, graph=graph,
+                                                             reasoning=reasoning, object_points=object_points,
+                                                             **extra)
+
+
+@pytest.mark.parametrize("with_mask", [True, False])
+@pytest.mark.parametrize("angle,tilt,seed", [(33, 0, 0), (124, 30, 1), (70, 40, 2)])
+def test_depth_holes_in_blobs_keep_centre_yaw_and_width(ctx, angle, tilt, seed, with_mask):
+    scene = render_flat_parts([FlatPart(rectangle_m(0.10, 0.022, angle, (0.01, 0.0)), 0.03)],
+                              distance=0.63, tilt_deg=tilt)
+    full = _plan_on(ctx, scene, scene.observation, scene.object_points, with_mask)
+    obs, holed, n_gone = _drop_depth_in_blobs(scene, 0.4, seed=seed)
+    g = _plan_on(ctx, scene, obs, holed, with_mask)
+    assert g.node_id == full.node_id and g.feasible
+    assert np.linalg.norm(np.subtract(g.position_camera_m, full.position_camera_m)) < 0.002
+    assert angle_diff(g.yaw_deg, full.yaw_deg) < 2.0
+    assert g.part_width_m == pytest.approx(full.part_width_m, abs=0.002)
+    n_all = scene.object_points.n_points
+    assert any(f"{n_all - n_gone} of the part's {n_all} pixels" in n for n in g.notes)
+    assert any(f"{n_all} of the part's {n_all} pixels (100 %)" in n for n in full.notes)
+
+
+def test_valid_points_only_would_move_the_centre(ctx):
+    # the same holed part as above, planned the old way: the holes pull the centre aside
+    scene = render_flat_parts([FlatPart(rectangle_m(0.10, 0.022, 70, (0.01, 0.0)), 0.03)],
+                              distance=0.63, tilt_deg=40)
+    full = _plan_on(ctx, scene, scene.observation, scene.object_points, True)
+    obs, holed, _ = _drop_depth_in_blobs(scene, 0.4, seed=2)
+    old = _plan_on(ctx, scene, obs, holed, True, use_all_pixels=False)
+    assert np.linalg.norm(np.subtract(old.position_camera_m, full.position_camera_m)) > 0.003
+    assert any("valid points only" in n for n in old.notes)
+
+
+def test_too_few_valid_points_falls_back_or_fails_even_with_all_pixels(ctx):
+    scene = _two_parts()
+    graph = stage(ctx, "graph", "shape_graph").run(observation=scene.observation, mask=scene.mask,
+                                                   object_points=scene.object_points, parts=scene.parts)
+    slab, handle = graph.node_ids
+    o = scene.object_points
+    in_handle = np.flatnonzero(pixels_inside(o.pixels, polygon_mask(graph.node(handle).polygon_px,
+                                                                    scene.observation.height,
+                                                                    scene.observation.width)))
+    drop = np.zeros(len(o.points), bool)
+    drop[in_handle[5:]] = True  # 5 valid points left on the handle, min_points is 10
+    depth = scene.observation.depth.copy()
+    depth[o.pixels[drop, 1], o.pixels[drop, 0]] = np.nan
+    obs = scene.observation.model_copy(update={"depth": depth})
+    holed = o.model_copy(update={"points": o.points[~drop], "pixels": o.pixels[~drop]})
+    reasoning = PartReasoning(labels={}, scores={handle: 1.0, slab: 0.5}, ranking=[handle, slab], backend="t")
+    args = dict(observation=obs, graph=graph, reasoning=reasoning, object_points=holed, mask=scene.mask)
+    g = stage(ctx, "planner", "centroid_pca").run(**args)
+    assert g.tried[0]["node_id"] == handle and "fewer than 10 valid 3D points" in g.tried[0]["reason"]
+    assert g.node_id == slab and not g.feasible
+    with pytest.raises(StageError, match="valid 3D points"):
+        stage(ctx, "planner", "centroid_pca", fallback_to_next=False).run(**args)
+    # with min_points lowered to 5 the handle is measured from all its pixels: full width, not 5 points'
+    g5 = stage(ctx, "planner", "centroid_pca", min_points=5).run(**args)
+    assert g5.node_id == handle and g5.part_width_m == pytest.approx(0.02, abs=0.002)
+
+
+def test_without_a_support_plane_only_valid_points_are_used(ctx):
+    scene = render_flat_parts([FlatPart(rectangle_m(0.10, 0.022, 33, (0.01, 0.0)), 0.03)], distance=0.63)
+    obs, holed, n_gone = _drop_depth_in_blobs(scene, 0.4, seed=0)
+    no_plane = holed.model_copy(update={"support_plane": None})
+    g = _plan_on(ctx, scene, obs, no_plane, True)
+    assert any("no support plane" in n for n in g.notes)
+    old = _plan_on(ctx, scene, obs, no_plane, True, use_all_pixels=False)
+    assert g.position_camera_m == old.position_camera_m and g.part_width_m == old.part_width_m
