@@ -68,8 +68,8 @@ class Pipeline:
             st = self.stages[slot]
             ins = [f"{i}{'?' if i in st.optional_inputs and i not in self.producer else ''}"
                    for i in st.inputs]
-            lines.append(f"{slot:<14} {type(st).kind}/{st.plugin_name:<16} "
-                         f"[{', '.join(ins) or '-'}] -> [{', '.join(st.outputs)}]")
+            plugin = f"{type(st).kind}/{st.plugin_name}"
+            lines.append(f"{slot:<14} {plugin:<26} [{', '.join(ins) or '-'}] -> [{', '.join(st.outputs)}]")
         return "\n".join(lines)
 
     def run(self) -> PipelineRun:
