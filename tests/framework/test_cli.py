@@ -8,6 +8,7 @@ import pytest
 from omegaconf import OmegaConf
 
 from shapegrasp.app import CONF_DIR, build_pipeline, compose_config, make_context
+from shapegrasp.builder import build_plugin
 
 REPO = Path(__file__).resolve().parents[2]
 GROUPS = sorted(p.name for p in CONF_DIR.iterdir() if p.is_dir() and p.name != "hydra")
@@ -23,14 +24,22 @@ def group_options():
 def test_every_option_of_every_group_composes_and_builds(group, option, tmp_path, monkeypatch):
     """Each option composes with the defaults and its plugin(s) build with their parameters."""
     overrides = [f"{group}={option}"]
-    if group == "scene" and option == "rgbd":
-        pytest.skip("rgbd needs file paths; covered by tests/perception")
+    if group == "scene" and option == "rgbd":  # the bundled sample's files as a user's frame
+        sample = REPO / "shapegrasp" / "data" / "sample"
+        overrides += [f"scene.rgb={sample / 'rgb.png'}", f"scene.depth={sample / 'depth.png'}",
+                      f"scene.camera={sample / 'camera.json'}", "scene.in_points=[[150,112]]"]
     if group == "llm" and option == "litellm":
         overrides.append("llm.model=openai/test-model")
     if group == "executor" and option == "jaco_sim":
         overrides.append("scene=sim")  # the simulated arm acts in the simulated scene
     if group in ("decomposer", "selector"):
-        pytest.skip("decomposer/selector options are composed through the decomp group")
+        # options of these groups enter through the decomp presets; build each one directly
+        node = OmegaConf.load(CONF_DIR / group / f"{option}.yaml")
+        stage = build_plugin(group, node, make_context(compose_config([]), tmp_path), slot=group)
+        assert stage.plugin_name == option
+        presets = " ".join((CONF_DIR / "decomp" / f).read_text() for f in ("heuristic.yaml", "2d.yaml", "3d.yaml"))
+        assert f"{group}" in presets and option in presets
+        return
     cfg = compose_config(overrides)
     pipeline = build_pipeline(cfg, make_context(cfg, tmp_path, write_pictures=False))
     assert pipeline.order[0] == "scene"
