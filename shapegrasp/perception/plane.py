@@ -59,8 +59,10 @@ def fit_plane_ransac(points: np.ndarray, *, threshold: float = 0.008, iterations
             break
         q = pts[inl]
         centroid = q.mean(axis=0)
-        _, _, vt = np.linalg.svd(q - centroid, full_matrices=False)
-        n = vt[-1]
+        r = q - centroid
+        # normal = least-variance direction: the 3x3 scatter's eigenvector (as the SVD of r, far cheaper)
+        _, vecs = np.linalg.eigh(r.T @ r)
+        n = vecs[:, 0]
         d = -float(n @ centroid)
     coeffs = _oriented(n, d)
     frac = float((np.abs(pts @ coeffs[:3] + coeffs[3]) < threshold).mean())
