@@ -24,13 +24,14 @@ from typing import Any
 import numpy as np
 
 from ..artifacts import GraspPose, ObjectMask, ObjectPoints, Observation, PartReasoning, ShapeGraph, ShapeNode
-from ..errors import InputError, StageError
+from ..errors import StageError
 from ..plugin import RobotSpec
-from ..shapes.metric import SupportFrame, measure_on_plane, pixel_footprints, support_frame, weighted_median
+from ..shapes.metric import SupportFrame, measure_on_plane, support_frame, weighted_median
 from ..shapes.plane_rays import nearest_measured, ray_plane_points
 from ..shapes.primitives import image_angle
 from ..shapes.raster import pixels_inside, polygon_mask
 from .hand_fit import Hand, Samples, fit_hand
+from .part_samples import object_samples, pixels_without_points
 
 
 @dataclass
@@ -70,7 +71,7 @@ def plan_top_down_grasp(observation: Observation, graph: ShapeGraph, reasoning: 
     margin = robot.grasp_margin_cm / 100.0
     frame = support_frame(object_points.support_plane)
     hand = _hand(p, robot, max_w)
-    samples = _object_samples(observation, object_points, frame, mask, graph, p) if hand is not None else None
+    samples = object_samples(observation, object_points, frame, mask, graph, p) if hand is not None else None
     order = reasoning.ranking if p.fallback_to_next else reasoning.ranking[:1]
     tried: list[dict] = []
     first_too_wide: _Candidate | None = None
@@ -185,39 +186,6 @@ def _graspable(node: ShapeNode, observation: Observation, object_points: ObjectP
     return cand, None
 
 
-def _object_samples(observation: Observation, object_points: ObjectPoints, frame: SupportFrame,
-                    mask: ObjectMask | None, graph: ShapeGraph, p: Any) -> Samples | None:
-    """The whole object's top surface as in-plane samples (its points, and with ``use_all_pixels``
-    its pixels without depth at the nearest measured pixel's height), for the hand fit; None
-    without a support plane (no heights to tell what the fingers come down on)."""
-    pts, pix = object_points.valid()
-    if len(pts) == 0 or not frame.from_plane:
-        return None
-    heights = frame.heights(pts)
-    h, w = observation.height, observation.width
-    node_of = np.full((h, w), -1, np.int32)  # the first node whose outline holds each pixel
-    for i, node in enumerate(graph.nodes):
-        node_of[polygon_mask(node.polygon_px, h, w) & (node_of < 0)] = i
-    pix = np.asarray(pix, dtype=np.int64)
-    if p.use_all_pixels:
-        region = node_of >= 0
-        if mask is not None and mask.mask.shape == region.shape:
-            region |= np.asarray(mask.mask, bool)
-        extra = _pixels_without_points(region, object_points, observation, mask)
-        if len(extra):
-            h_extra = nearest_measured(extra, pix, heights)
-            p_extra, ok = ray_plane_points(extra, observation.intrinsics, frame, h_extra)
-            pts = np.concatenate([pts, p_extra[ok]])
-            heights = np.concatenate([heights, h_extra[ok]])
-            pix = np.concatenate([pix, extra[ok]])
-    inside = (pix[:, 0] >= 0) & (pix[:, 0] < w) & (pix[:, 1] >= 0) & (pix[:, 1] < h)
-    nodes = np.full(len(pix), -1, np.int32)
-    nodes[inside] = node_of[pix[inside, 1], pix[inside, 0]]
-    areas = pixel_footprints(pts, observation.intrinsics, frame.n)
-    return Samples(coords=frame.coords(pts), heights=heights, areas=areas,
-                   cell=float(np.sqrt(np.median(areas))), node=nodes)
-
-
 def _candidate(node: ShapeNode, observation: Observation, object_points: ObjectPoints,
                frame: SupportFrame, mask: ObjectMask | None, p: Any) -> _Candidate | None:
     pts, pix = object_points.valid()
@@ -231,7 +199,7 @@ def _candidate(node: ShapeNode, observation: Observation, object_points: ObjectP
         return None
     heights = frame.heights(pts)
     top = float(np.quantile(heights, p.top_quantile))
-    extra = _pixels_without_points(region, object_points, observation, mask)
+    extra = pixels_without_points(region, object_points, observation, mask)
     n_pixels, how = n_valid + len(extra), "no part pixel lacked depth"
     if len(extra) and not frame.from_plane:
         how = "geometry from the valid points only (no support plane to place the others on)"
@@ -267,33 +235,6 @@ def _candidate(node: ShapeNode, observation: Observation, object_points: ObjectP
                                   f"({100.0 * n_valid / max(n_pixels, 1):.0f} %) had valid depth; {how}"),
                       coords=m.coords, centre2=np.asarray(centre2, dtype=np.float64), minor2=ext.minor,
                       major2=ext.major, top=top)
-
-
-def _pixels_without_points(region: np.ndarray, object_points: ObjectPoints, observation: Observation,
-                           mask: ObjectMask | None) -> np.ndarray:
-    """(K, 2) u, v: the part's object pixels that have no object point.
-
-    With the object mask: the outline's mask pixels. Without: the outline's pixels whose
-    depth is missing (or below the confidence threshold), since a pixel with valid depth
-    but no object point is background (the table inside a ring-shaped part's outline)."""
-    h, w = region.shape
-    has_point = np.zeros((h, w), bool)
-    pix = np.asarray(object_points.pixels).reshape(-1, 2).astype(np.int64)
-    ok = (pix[:, 0] >= 0) & (pix[:, 0] < w) & (pix[:, 1] >= 0) & (pix[:, 1] < h)
-    has_point[pix[ok, 1], pix[ok, 0]] = True
-    if mask is not None:
-        if mask.mask.shape != (h, w):
-            raise InputError(f"the object mask is {mask.mask.shape[1]}x{mask.mask.shape[0]} but the image is "
-                             f"{w}x{h}; give a mask of the image's size")
-        obj = mask.mask
-    else:
-        depth = observation.depth
-        with np.errstate(invalid="ignore"):
-            obj = ~np.isfinite(depth) | (depth <= 0)
-            if observation.confidence is not None and observation.confidence_threshold is not None:
-                obj |= np.asarray(observation.confidence) < observation.confidence_threshold
-    v, u = np.nonzero(region & obj & ~has_point)
-    return np.stack([u, v], axis=1).astype(np.int64)
 
 
 def _pose(cand: _Candidate, label: str | None, observation: Observation, margin: float,
