@@ -1,4 +1,5 @@
-# Weight-free default: support-plane removal on depth + the region holding the in-points, refined on colour.
+# Weight-free default: support-plane removal on depth + the regions holding the in-points and those joined to
+# them (same colour, or another colour continuing the surface without a depth edge), refined on colour.
 # Parameters and their defaults: plugins/segmenter/depth_plane.py (DepthPlaneSegmenter.Params).
 defaults:
   - /schema/segmenter/depth_plane@_here_

@@ -1,5 +1,6 @@
 """segmenter=depth_plane: weight-free default. Removes the support plane (RANSAC on depth),
-keeps the colour/depth-coherent region holding the in-points, refines its edges on colour."""
+keeps the colour/depth-coherent regions holding the in-points and the regions that continue
+them (same colour, or another colour joined without a depth edge), refines the edges on colour."""
 from __future__ import annotations
 
 from typing import Any, ClassVar
@@ -15,7 +16,11 @@ from shapegrasp.stage_kinds import Segmenter
 
 @register("depth_plane")
 class DepthPlaneSegmenter(Segmenter):
-    """Support-plane removal + region holding the in-points. With no valid depth it falls
+    """Support-plane removal + the regions holding the in-points, grown over their neighbours:
+    same-colour regions without a depth step, and regions of any colour that continue the
+    object's surface: a seam without a depth edge that spreads along the table over at least
+    ``min_seam_ratio`` of the thinner side's thickness, tops within ``depth_step_m`` (the rule
+    and why: :func:`shapegrasp.perception.seams.grow_object`). With no valid depth it falls
     back to colour-only region growing and says so in the mask notes. A mask given with the
     observation (scene.mask or a simulator) is used as is when ``use_given_mask`` is true.
 
@@ -36,6 +41,19 @@ class DepthPlaneSegmenter(Segmenter):
                                   "(lightness x colour_l_weight, chromaticity x 150)")
         colour_l_weight: float = Field(0.5, ge=0, description="weight of lightness in colour differences "
                                        "(<1 tolerates shading)")
+        join_other_colours: bool = Field(True, description="also keep regions of another colour that continue the "
+                                         "object's surface without a depth edge (a drill's black grip between "
+                                         "its orange body and battery)")
+        min_seam_ratio: float = Field(0.6, ge=0, description="a region of another colour joins when its seam "
+                                      "with the object, without a depth edge, spreads along the table over at "
+                                      "least this share of the thinner side's thickness (largest inscribed "
+                                      "circle), and both stand about as high (tops within depth_step_m); "
+                                      "objects touching at a corner or along an edge stay out")
+        edge_band_px: int = Field(4, ge=1, description="regions this close across the edge band between them touch")
+        flat_max_plane_share: float = Field(0.5, gt=0, le=1, description="an in-point on the plane (a flat "
+                                            "object: a blade, a sheet) takes its colour region, unless that "
+                                            "reaches the image border or holds more than this share of the "
+                                            "plane's pixels (then it is the table)")
         small_segment_px: int = Field(12, ge=0, description="regions with at most this many core pixels are specks")
         max_hole_px: int = Field(40, ge=0, description="enclosed holes up to this area are always filled")
         seed_radius_px: int = Field(6, ge=0, description="an in-point off every region snaps to one within this radius")

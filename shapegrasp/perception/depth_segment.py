@@ -1,5 +1,7 @@
-"""Weight-free object segmentation: remove the support plane, keep the coherent region that
-holds the in-points, refine it on colour (SPEC step 2's offline default).
+"""Weight-free object segmentation: remove the support plane, keep the coherent regions that
+hold the in-points and the regions that continue them (same colour, or another colour
+joined without a depth edge: :func:`shapegrasp.perception.seams.grow_object`), refine the
+edges on colour (SPEC step 2's offline default).
 
 The parameters ``s`` are the ``depth_plane`` segmenter plugin's ``Params`` (see
 ``plugins/segmenter/depth_plane.py``, where each is documented with its default).
@@ -14,9 +16,22 @@ import numpy as np
 
 from ..artifacts import CameraIntrinsics
 from ..errors import InputError
+from .flat_seed import flat_region
 from .plane import PlaneFit, fit_support_plane, height_map
-from .regions import (check_mask_area, coherent_segments, colour_distance, fill_holes, keep_blobs_with_points, lab_image,
-                      core_sizes, edge_barrier, segment_adjacency, segment_at)
+from .regions import (
+    check_mask_area,
+    coherent_segments,
+    colour_distance,
+    core_sizes,
+    depth_edges,
+    edge_barrier,
+    fill_holes,
+    keep_blobs_with_points,
+    lab_image,
+    segment_at,
+    segment_means,
+)
+from .seams import Surface, grow_object
 
 
 @dataclass
@@ -28,81 +43,51 @@ class SegmentResult:
 
 
 def _seed_labels(labels, in_points, radius, what_is_there) -> tuple[set[int], list[str]]:
+    """The segments at the in-points. For an in-point on none, ``what_is_there(u, v)`` says why,
+    or returns "" after it has made a segment there (a flat object lying on the plane)."""
     seeds: set[int] = set()
     problems: list[str] = []
     for u, v in in_points:
         k = segment_at(labels, u, v, radius)
         if k is None:
-            problems.append(f"[{u}, {v}] {what_is_there(u, v)}")
-        else:
-            seeds.add(k)
+            why = what_is_there(u, v)
+            k = None if why else segment_at(labels, u, v, radius)
+            if k is None:
+                problems.append(f"[{u}, {v}] {why}")
+                continue
+        seeds.add(k)
     return seeds, problems
 
 
-def _grow(labels: np.ndarray, seeds: set[int], lab: np.ndarray, height: np.ndarray | None,
-          s: Any, l_weight: float) -> tuple[set[int], list[int]]:
-    """Add segments adjacent to the kept ones that continue them: colour close to the seed
-    segment they grow from and a small median height step across the boundary (tiny specks:
-    colour alone). Specks never pass the growth on, so they cannot bridge two objects."""
-    n = int(labels.max()) + 1
-    flat = labels.ravel()
-    ok = flat >= 0
-    counts = np.bincount(flat[ok], minlength=n)
-    core = core_sizes(labels)
-    means = np.stack([np.bincount(flat[ok], weights=lab.reshape(-1, 3)[ok, c], minlength=n) for c in range(3)], 1)
-    means /= np.maximum(counts, 1)[:, None]
-    adjacency = segment_adjacency(labels, height)
-    neighbours: dict[int, list[tuple[int, float]]] = {}
-    for (a, b), step in adjacency.items():
-        neighbours.setdefault(a, []).append((b, step))
-        neighbours.setdefault(b, []).append((a, step))
-    kept = set(seeds)
-    root = {k: k for k in seeds}
-    frontier = list(seeds)
-    rejected: set[int] = set()
-    while frontier:
-        cur = frontier.pop()
-        for nb, step in neighbours.get(cur, []):
-            if nb in kept:
-                continue
-            tiny = core[nb] <= s.small_segment_px
-            close = colour_distance(means[nb][None], means[root[cur]][None], l_weight)[0] < s.colour_tol
-            if close and (step < s.depth_step_m or tiny):
-                kept.add(nb)
-                root[nb] = root[cur]
-                rejected.discard(nb)
-                if not tiny:
-                    frontier.append(nb)
-            else:
-                rejected.add(nb)
-    touching = [int(counts[r]) for r in rejected - kept if core[r] > s.small_segment_px]
-    return kept, touching
-
-
 def _grow_fringe(mask: np.ndarray, allowed: np.ndarray, lab: np.ndarray, object_colours: np.ndarray,
-                 competitors: list[np.ndarray], s: Any) -> tuple[np.ndarray, int]:
+                 competitors: np.ndarray, s: Any) -> tuple[np.ndarray, int]:
     """Extend the mask over neighbouring ``allowed`` pixels (no depth, flying pixels, blurred
     edges) whose colour is nearer the object's colours than the background's and the other
-    objects' (``competitors``)."""
-    d_obj = np.min([colour_distance(lab, c[None, None, :], s.colour_l_weight) for c in object_colours], axis=0)
-    close = allowed & (d_obj < 2 * s.colour_tol)
-    for c in competitors:
-        close &= d_obj < colour_distance(lab, c[None, None, :], s.colour_l_weight)
+    objects' (``competitors``, (k, 3)). Works in the mask's box grown by the iterations."""
     out = mask.copy()
+    ys, xs = np.nonzero(mask)
+    if len(ys) == 0 or s.grow_invalid_iters == 0:
+        return out, 0
+    m = s.grow_invalid_iters + 1
+    box = (slice(max(ys.min() - m, 0), ys.max() + m + 1), slice(max(xs.min() - m, 0), xs.max() + m + 1))
+    sub = lab[box]
+    d_obj = np.min([colour_distance(sub, c[None, None, :], s.colour_l_weight) for c in object_colours], axis=0)
+    close = allowed[box] & (d_obj < 2 * s.colour_tol)
+    for c in competitors:
+        close &= d_obj < colour_distance(sub, c[None, None, :], s.colour_l_weight)
+    grown_box = out[box]
     kernel = np.ones((3, 3), np.uint8)
     for _ in range(s.grow_invalid_iters):
-        grown = (cv2.dilate(out.astype(np.uint8), kernel) > 0) & close & ~out
+        grown = (cv2.dilate(grown_box.astype(np.uint8), kernel) > 0) & close & ~grown_box
         if not grown.any():
             break
-        out |= grown
+        grown_box |= grown
     return out, int(out.sum() - mask.sum())
 
 
 def fill_depth_gaps(depth: np.ndarray, iterations: int = 2, min_neighbours: int = 3) -> np.ndarray:
     """Fill no-depth pixels with the median of their valid 3x3 neighbours (when at least
     ``min_neighbours`` are valid), ``iterations`` times: closes scattered dropouts only."""
-    import warnings
-
     out = depth.astype(np.float32).copy()
     h, w = out.shape
     for _ in range(iterations):
@@ -110,13 +95,12 @@ def fill_depth_gaps(depth: np.ndarray, iterations: int = 2, min_neighbours: int 
         if not gaps.any():
             break
         pad = np.pad(out, 1, constant_values=np.nan)
-        stack = np.stack([pad[dy:dy + h, dx:dx + w][gaps] for dy in range(3) for dx in range(3)])
-        count = np.isfinite(stack).sum(axis=0)
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", RuntimeWarning)
-            med = np.nanmedian(stack, axis=0)
-        fill = np.where(count >= min_neighbours, med, np.nan)
-        out[gaps] = fill
+        stack = np.sort(np.stack([pad[dy:dy + h, dx:dx + w][gaps] for dy in range(3) for dx in range(3)]), axis=0)
+        count = np.isfinite(stack).sum(axis=0)  # NaNs sort last: the median of the first ``count``
+        cols = np.arange(stack.shape[1])
+        lo, hi = np.maximum(count - 1, 0) // 2, count // 2
+        med = 0.5 * (stack[lo, cols] + stack[np.minimum(hi, 8), cols])
+        out[gaps] = np.where(count >= min_neighbours, med, np.nan)
     return out
 
 
@@ -131,12 +115,12 @@ def _refine(mask: np.ndarray, labels: np.ndarray, kept: set[int], lab: np.ndarra
     """Grow the kept segments over edge bands and pixels without depth, coloured like them and
     unlike the other regions. Returns (mask, other big regions, pixels added)."""
     sizes = core_sizes(labels)  # thin fringes (blurred edges, flying pixels) have no core
-    others = [k for k in np.nonzero(sizes > s.small_segment_px)[0] if k not in kept]
+    big = sizes > s.small_segment_px
+    others = [k for k in np.nonzero(big)[0] if k not in kept]
     big_other = np.isin(labels, others)
-    colours = [lab[labels == k].mean(axis=0) for k in kept if sizes[k] > s.small_segment_px]
-    if not colours:
-        colours = [lab[mask].mean(axis=0)]
-    competitors = [lab[labels == k].mean(axis=0) for k in others] + extra_competitors
+    means = segment_means(labels, lab)
+    colours = [means[k] for k in sorted(kept) if big[k]] or [lab[mask].mean(axis=0)]
+    competitors = np.array([means[k] for k in others] + list(extra_competitors)).reshape(-1, 3)
     grown_mask, grown = _grow_fringe(mask, allowed & ~big_other, lab, np.array(colours), competitors, s)
     return grown_mask, big_other, grown
 
@@ -150,7 +134,7 @@ def segment_by_colour(rgb: np.ndarray, in_points: list[tuple[int, int]], s: Any)
     seeds, problems = _seed_labels(labels, in_points, s.seed_radius_px, lambda u, v: "is on a colour edge")
     if not seeds:
         raise InputError(f"in-point {problems[0]}: click inside the object")
-    kept, _ = _grow(labels, seeds, lab, None, s, 1.0)
+    kept = grow_object(labels, seeds, lab, None, None, s, 1.0).kept
     mask = np.isin(labels, sorted(kept))
     mask, _, _ = _refine(mask, labels, kept, lab, everything, [], s)
     mask, _ = fill_holes(mask, max_area=max(s.max_hole_px, int(0.05 * mask.sum())))
@@ -187,14 +171,24 @@ def segment_by_depth_plane(rgb: np.ndarray, depth: np.ndarray, intrinsics: Camer
         candidate = valid.copy()
         on_plane = np.zeros_like(valid)
         notes.append("no dominant support plane found: segmented on depth continuity and colour only")
-    barrier = edge_barrier(lab, height, colour_tol=s.colour_tol, depth_step=s.depth_step_m,
-                           l_weight=s.colour_l_weight)
-    labels = coherent_segments(candidate & ~barrier, lab, height, colour_tol=s.colour_tol,
+    # continuity in camera depth (a face behind another at the same height is apart in depth)
+    depth_edge = depth_edges(depth, s.depth_step_m)
+    barrier = depth_edge | edge_barrier(lab, None, colour_tol=s.colour_tol, depth_step=s.depth_step_m,
+                                        l_weight=s.colour_l_weight)
+    labels = coherent_segments(candidate & ~barrier, lab, depth, colour_tol=s.colour_tol,
                                depth_step=s.depth_step_m, l_weight=s.colour_l_weight)
+    flat_px = 0
 
     def what_is_there(u: int, v: int) -> str:
+        nonlocal flat_px
         if on_plane[v, u]:
-            return "is on the support plane (background), not on an object"
+            region, why = flat_region(u, v, lab, valid, height, on_plane, depth_edge, s)
+            if region is None:
+                return why
+            new = region & (labels < 0)
+            labels[new] = labels.max() + 1  # the flat object's pixels near the plane become a segment
+            flat_px += int(new.sum())
+            return ""
         if not valid[v, u]:
             return "has no valid depth around it"
         return "is not on an object above the support plane"
@@ -204,11 +198,20 @@ def segment_by_depth_plane(rgb: np.ndarray, depth: np.ndarray, intrinsics: Camer
         raise InputError(f"in-point {problems[0]}: click on the object (or give scene.mask=...)")
     if problems:
         notes.append("ignored in-point(s) " + "; ".join(problems))
-    kept, touching = _grow(labels, seeds, lab, height, s, s.colour_l_weight)
+    if flat_px:
+        notes.append(f"an in-point is on a flat object lying on the plane (within min_height_m): took its "
+                     f"colour region there ({flat_px} px)")
+    surface = Surface(depth, height, intrinsics, plane.coefficients[:3]) if plane is not None else None
+    growth = grow_object(labels, seeds, lab, depth, surface, s, s.colour_l_weight)
+    kept = growth.kept
     mask = np.isin(labels, sorted(kept))
-    if touching:
-        notes.append(f"cut off {len(touching)} adjacent region(s) of another colour or height "
-                     f"({sum(touching)} px) as not the target; add an in-point on any that belong to it")
+    if growth.joined:
+        notes.append(f"joined {len(growth.joined)} region(s) of another colour that continue the object's surface "
+                     f"(join_other_colours): " + "; ".join(j.describe(s.min_seam_ratio) for j in growth.joined))
+    if growth.touching_px:
+        notes.append(f"cut off {len(growth.touching_px)} adjacent region(s) of another colour or height "
+                     f"({sum(growth.touching_px)} px: a depth edge or a narrow contact) as not the target; "
+                     f"add an in-point on any that belong to it")
     background = [lab[on_plane].mean(axis=0)] if on_plane.any() else []
     mask, big_other, grown = _refine(mask, labels, kept, lab, np.ones_like(valid), background, s)
     mask, filled = fill_holes(mask, fillable=~on_plane, max_area=s.max_hole_px)
@@ -221,6 +224,6 @@ def segment_by_depth_plane(rgb: np.ndarray, depth: np.ndarray, intrinsics: Camer
     n_other = int((stats[1:, cv2.CC_STAT_AREA] >= s.min_area_px).sum())
     if n_other:
         notes.append(f"{n_other} other region(s) stand above the plane and were left out (other objects, "
-                     f"or parts of the target in another colour: put an in-point on each part)")
+                     f"or parts of the target beyond a depth edge: put an in-point on each part)")
     _check_area(mask, s, "depth_plane segmentation")
     return SegmentResult(mask=mask, method="depth_plane", notes=notes, plane=plane)

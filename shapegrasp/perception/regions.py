@@ -47,13 +47,18 @@ def edge_barrier(lab: np.ndarray, height: np.ndarray | None, *, colour_tol: floa
     pixel, differs by more than the tolerance. This catches gradual, blurred transitions and
     flying pixels between surfaces, which would otherwise bridge two objects."""
     h, w = lab.shape[:2]
-    edge = np.zeros((h, w), bool)
+    edge = np.zeros((h, w), bool) if height is None else depth_edges(height, depth_step)
     edge[:, 1:-1] |= colour_distance(lab[:, 2:], lab[:, :-2], l_weight) > colour_tol
     edge[1:-1, :] |= colour_distance(lab[2:, :], lab[:-2, :], l_weight) > colour_tol
-    if height is not None:
-        with np.errstate(invalid="ignore"):
-            edge[:, 1:-1] |= np.abs(height[:, 2:] - height[:, :-2]) > depth_step
-            edge[1:-1, :] |= np.abs(height[2:, :] - height[:-2, :]) > depth_step
+    return edge
+
+
+def depth_edges(height: np.ndarray, depth_step: float) -> np.ndarray:
+    """Pixels whose two row or column neighbours differ in height by more than ``depth_step``."""
+    edge = np.zeros(height.shape, bool)
+    with np.errstate(invalid="ignore"):
+        edge[:, 1:-1] |= np.abs(height[:, 2:] - height[:, :-2]) > depth_step
+        edge[1:-1, :] |= np.abs(height[2:, :] - height[:-2, :]) > depth_step
     return edge
 
 
@@ -92,25 +97,14 @@ def core_sizes(labels: np.ndarray) -> np.ndarray:
     return np.bincount(labels[same], minlength=n)
 
 
-def segment_adjacency(labels: np.ndarray, height: np.ndarray | None, gap: int = 3) -> dict[tuple[int, int], float]:
-    """Segment pairs (a < b) that come within ``gap`` pixels of each other (across an edge
-    band), mapped to the median |height step| between them there (0 without height)."""
-    steps: dict[tuple[int, int], list[np.ndarray]] = {}
-    for k in range(1, gap + 1):
-        for sa, sb in (((slice(None), slice(0, -k)), (slice(None), slice(k, None))),
-                       ((slice(0, -k), slice(None)), (slice(k, None), slice(None)))):
-            la, lb = labels[sa], labels[sb]
-            sel = (la >= 0) & (lb >= 0) & (la != lb)
-            a, b = la[sel], lb[sel]
-            st = np.abs(height[sa][sel] - height[sb][sel]) if height is not None else np.zeros(len(a))
-            lo, hi = np.minimum(a, b), np.maximum(a, b)
-            keys = lo.astype(np.int64) * (int(labels.max()) + 1) + hi
-            order = np.argsort(keys, kind="stable")
-            keys, st = keys[order], st[order]
-            uniq, start = np.unique(keys, return_index=True)
-            for key, chunk in zip(uniq.tolist(), np.split(st, start[1:])):
-                steps.setdefault(divmod(key, int(labels.max()) + 1), []).append(chunk)
-    return {k: float(np.median(np.concatenate(v))) for k, v in steps.items()}
+def segment_means(labels: np.ndarray, values: np.ndarray) -> np.ndarray:
+    """(n_segments, C) mean of ``values`` (H, W, C) over each segment of ``labels``."""
+    n = int(labels.max()) + 1
+    flat = labels.ravel()
+    ok = flat >= 0
+    counts = np.maximum(np.bincount(flat[ok], minlength=n), 1)
+    vals = values.reshape(len(flat), -1)[ok]
+    return np.stack([np.bincount(flat[ok], weights=vals[:, c], minlength=n) for c in range(vals.shape[1])], 1) / counts[:, None]
 
 
 def segment_at(labels: np.ndarray, u: int, v: int, radius: int) -> int | None:

@@ -60,11 +60,27 @@ def test_cluttered_frame_other_noise_seeds(build, seed):
     assert iou(m.mask, frame.mask(1)) >= 0.9
 
 
-def test_one_in_point_keeps_only_its_coloured_part_and_says_so(build, hammer):
+@pytest.mark.parametrize("which", [0, 1])
+def test_one_in_point_keeps_the_whole_hammer_and_says_which_part_it_joined(build, hammer, which):
+    """The handle and the head differ in colour but meet without a depth edge: one in-point on
+    either gives the whole hammer, and the notes name the region joined (its box) and why."""
     frame, request = hammer
-    m = segment(build, obs_of(frame, request["in_points"][:1]))
-    handle = frame.part_ids == 1
-    assert iou(m.mask, handle) >= 0.85
+    m = segment(build, obs_of(frame, request["in_points"][which:which + 1]))
+    assert iou(m.mask, frame.mask(1)) >= 0.95
+    other = frame.part_ids == (2 if which == 0 else 1)
+    assert (m.mask & other).sum() > 0.9 * other.sum()
+    joined = [n for n in m.notes if n.startswith("joined 1 region(s) of another colour")]
+    assert len(joined) == 1 and "no depth edge" in joined[0] and "along the table" in joined[0]
+    vs, us = np.nonzero(other)
+    box = [int(x) for x in joined[0].split(" at u ")[1].replace(", v ", "-").split(":")[0].split("-")]
+    assert abs(box[0] - us.min()) < 8 and abs(box[1] - us.max()) < 8
+    assert abs(box[2] - vs.min()) < 8 and abs(box[3] - vs.max()) < 8
+
+
+def test_without_joining_other_colours_one_in_point_keeps_its_coloured_part(build, hammer):
+    frame, request = hammer
+    m = segment(build, obs_of(frame, request["in_points"][:1]), join_other_colours=False)
+    assert iou(m.mask, frame.part_ids == 1) >= 0.9
     assert any("put an in-point on each part" in n for n in m.notes)
 
 
