@@ -6,6 +6,8 @@ Examples:
   python -m shapegrasp.bench llm=starling decomp=2d --first 5
   python -m shapegrasp.bench --suite paper --backends gpt4,starling
   python -m shapegrasp.bench --report-only --out outputs/bench
+  python -m shapegrasp.bench --split dev --camera oblique --executor --out outputs/bench_dev
+      # oblique views with clutter, beside the top-down records already in outputs/bench_dev
 
 Running again with the same --out resumes: finished items (in results.jsonl) are kept and
 only the others run. Pipeline overrides are Hydra overrides, as for `python -m shapegrasp`.
@@ -18,7 +20,7 @@ from pathlib import Path
 
 from shapegrasp.errors import ShapeGraspError
 
-from .items import SPLITS
+from .items import CAMERAS, PHRASINGS, SPLITS
 from .suites import SUITES
 
 
@@ -47,6 +49,15 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     p.add_argument("--tasks", default="all", help="'all' or comma-separated item indices, item ids "
                    "(e.g. 07_hammer_02_hand_over) or object ids (default: all)")
     p.add_argument("--first", type=int, default=None, help="only the first N of the selected items")
+    p.add_argument("--camera", choices=tuple(CAMERAS), default="top-down",
+                   help="top-down: the overhead camera (scene=sim); oblique: scene=sim_oblique, the camera "
+                        "on a sphere around the object at a random azimuth and an elevation of 30-75 degrees, "
+                        "two neighbour objects touching it, stereo depth. Records are tagged with the camera "
+                        "(oblique item ids end in @oblique), so both can share one --out folder and the report "
+                        "sets them side by side (default: %(default)s)")
+    p.add_argument("--phrasings", choices=PHRASINGS, default=None,
+                   help="all: every phrasing of every task; first: each task's first phrasing only "
+                        "(default: first with --camera oblique, else all)")
     p.add_argument("--executor", action=argparse.BooleanOptionalAction, default=False,
                    help="attempt the lift with the simulated Jaco (executor=jaco_sim)")
     p.add_argument("--seed", type=int, default=0, help="object/scene/pipeline seed (default: 0)")
@@ -80,25 +91,33 @@ def main(argv: list[str] | None = None) -> int:
         return 130
 
 
+def bench_settings(args: argparse.Namespace):
+    """The run's BenchSettings from the parsed command line (oblique: first phrasings by default)."""
+    from .settings import BenchSettings
+
+    phrasings = args.phrasings or ("first" if args.camera == "oblique" else "all")
+    return BenchSettings(out_dir=args.out, overrides=list(args.overrides), split=args.split, tasks=args.tasks,
+                         first=args.first, executor=args.executor, seed=args.seed,
+                         segmenter=args.segmenter, pictures=args.pictures,
+                         cache_dir=args.cache_dir, retry_failed=args.retry_failed,
+                         jobs=max(1, args.jobs), baselines=args.baselines, camera=args.camera,
+                         phrasings=phrasings)
+
+
 def _run(args: argparse.Namespace) -> int:
     from .items import select_items
+    from .protocol import default_log_path, record_test_run
     from .results_store import ResultsLog
     from .runner import run_variants
-    from .settings import BenchSettings
     from .suites import suite_variants
-    from .summary import write_outputs
-
-    from .protocol import default_log_path, record_test_run
+    from .summary import split_key, write_outputs
 
     backends = [b.strip() for b in args.backends.split(",") if b.strip()]
     suite = args.suite or ("main" if args.split == "paper" else "headline")
     variants = suite_variants(suite, backends)
-    settings = BenchSettings(out_dir=args.out, overrides=list(args.overrides), split=args.split, tasks=args.tasks,
-                             first=args.first, executor=args.executor, seed=args.seed,
-                             segmenter=args.segmenter, pictures=args.pictures,
-                             cache_dir=args.cache_dir, retry_failed=args.retry_failed,
-                             jobs=max(1, args.jobs), baselines=args.baselines)
-    n_items = len(select_items(args.tasks, args.first, args.split))
+    settings = bench_settings(args)
+    n_items = len(select_items(args.tasks, args.first, args.split, phrasings=settings.phrasings,
+                               camera=args.camera))
     test_log = args.test_log or default_log_path(args.out)
     if args.report_only:
         log, unavailable = ResultsLog(args.out / "results.jsonl"), {}
@@ -109,14 +128,16 @@ def _run(args: argparse.Namespace) -> int:
                   f"{log.path}; that item ran again", file=sys.stderr)
     if args.split == "test" and not args.report_only:
         record_test_run(test_log, list(log))
-    info = {"suite": suite, "split": args.split, "overrides": list(args.overrides), "seed": args.seed,
+    info = {"suite": suite, "split": args.split, "camera": args.camera, "phrasings": settings.phrasings,
+            "overrides": list(args.overrides), "seed": args.seed,
             "executor": args.executor, "segmenter": args.segmenter, "tasks": args.tasks,
             "first": args.first, "n_items": n_items, "backends": backends, "test_log": str(test_log)}
     metrics = write_outputs(args.out, log, variants, unavailable, info)
-    split_m = ((metrics["splits"].get(args.split) or {}).get("variants") or {}).get("main")
+    key = split_key(args.split, args.camera)
+    split_m = ((metrics["splits"].get(key) or {}).get("variants") or {}).get("main")
     main_m = split_m["metrics"] if split_m else None
     if main_m:
-        print(f"{args.split} main: part selection {main_m['part_selection']}, part id {main_m['part_identification']} "
+        print(f"{key} main: part selection {main_m['part_selection']}, part id {main_m['part_identification']} "
               f"({main_m['part_identification_target']}), lift {main_m['lift_success']} (strict), "
               f"{main_m['lift_success_lenient']} (lenient), {main_m['n_errors']} errors, "
               f"median {main_m['time_median_s']} s/item")

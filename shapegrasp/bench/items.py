@@ -3,13 +3,17 @@
 An item is one object and one phrasing of a task: the paper suite's 49 object-task pairs
 (``shapegrasp/objects/data/tasks.yaml``, ``--split paper``) or each paraphrase of the task
 set's items (``--split dev`` / ``--split test``, ``shapegrasp/objects/data/taskset/``).
+The camera (``--camera``) picks the simulated scene option: ``top-down`` is ``scene=sim``
+(the overhead camera), ``oblique`` is ``scene=sim_oblique`` (random azimuth, elevation
+30-75 degrees, neighbours touching the object, stereo depth). An oblique item's id ends in
+``@oblique``, so both cameras' records and run folders live side by side in one output folder.
 Its config is the variant's base config (the user's and the variant's overrides, composed
 once per process) with the item's own values (simulated scene, object, task, attributes)
 set on a copy, which equals composing everything from scratch (a test checks it).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -35,6 +39,7 @@ class BenchItem:
     group: str = ""
     tags: tuple[str, ...] = ()
     phrasing: int = 0
+    camera: str = "top-down"
 
     @property
     def object_id(self) -> str:
@@ -42,6 +47,21 @@ class BenchItem:
 
 
 SPLITS = ("paper", "dev", "test")
+# camera -> the scene option its items run with (conf/scene/<option>.yaml)
+CAMERAS = {"top-down": "sim", "oblique": "sim_oblique"}
+PHRASINGS = ("all", "first")
+
+
+def camera_suffix(camera: str) -> str:
+    """What an item id of this camera ends with ('' for the top-down camera)."""
+    if camera not in CAMERAS:
+        raise InputError(f"--camera: unknown camera {camera!r}; choose one of {', '.join(CAMERAS)}")
+    return "" if camera == "top-down" else f"@{camera}"
+
+
+def base_item_id(item_id: str) -> str:
+    """The item id without its camera suffix (the same item seen by either camera)."""
+    return item_id.split("@", 1)[0]
 
 
 def split_items(split: str = "paper") -> list[BenchItem]:
@@ -59,22 +79,29 @@ def split_items(split: str = "paper") -> list[BenchItem]:
     return out
 
 
-def select_items(spec: str = "all", first: int | None = None, split: str = "paper") -> list[BenchItem]:
-    """Items of a split by a selection: 'all' or entries, comma-separated; then the first N.
+def select_items(spec: str = "all", first: int | None = None, split: str = "paper", *,
+                 phrasings: str = "all", camera: str = "top-down") -> list[BenchItem]:
+    """Items of a split by a selection: 'all' or entries, comma-separated; with ``phrasings``
+    'first' only each task's first phrasing; then the first N; ids suffixed for the camera.
 
     An entry may be an item index ('7'), an item id ('07_hammer_01_hand_over',
     'dev.mug_01.hot_handover#1'), a task-set item ('dev.mug_01.hot_handover': all its
     phrasings), or an object id ('hammer_01': all its tasks).
     """
+    suffix = camera_suffix(camera)
+    if phrasings not in PHRASINGS:
+        raise InputError(f"--phrasings: choose one of {', '.join(PHRASINGS)}, got {phrasings!r}")
     items = split_items(split)
     spec = str(spec).strip()
     if spec not in ("", "all"):
         items = _pick_items(spec, items)
+    if phrasings == "first":
+        items = [it for it in items if it.phrasing == 0]
     if first is not None:
         if first < 1:
             raise InputError(f"--first must be at least 1, got {first}")
         items = items[:first]
-    return items
+    return [replace(it, item_id=it.item_id + suffix, camera=camera) for it in items] if suffix else items
 
 
 def _pick_items(spec: str, items: list[BenchItem]) -> list[BenchItem]:
@@ -103,7 +130,7 @@ def item_overrides(task: TaskSpec, settings: BenchSettings) -> list[str]:
     """The overrides that put one item into the simulator scene."""
     attrs = ",".join(_quote(a) for a in task.attributes)
     cache = settings.cache_dir or (settings.out_dir / "cache")
-    out = ["scene=sim", f"scene.object={task.object_id}", f"scene.seed={settings.seed}",
+    out = [f"scene={CAMERAS[settings.camera]}", f"scene.object={task.object_id}", f"scene.seed={settings.seed}",
            f"seed={settings.seed}", f"object={_quote(object_name(task.object_id))}",
            f"task={_quote(task.task)}", f"object_attributes=[{attrs}]",
            f"segmenter={settings.segmenter}",

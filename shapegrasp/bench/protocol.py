@@ -2,8 +2,8 @@
 
 Nothing is tuned on the test split. To keep that checkable, the first time the test split
 runs with a given reasoner fingerprint (the offline reasoner's knowledge-file SHA-256, or the
-model string of an LLM backend) and a given test split (its data files' SHA-256), the date is
-appended to a log that lives with the repository (``docs/benchmark/test_split_log.json``,
+model string of an LLM backend), a given test split (its data files' SHA-256) and a given
+camera (``top-down``, ``oblique``: entries without one are top-down), the date is appended to a log that lives with the repository (``docs/benchmark/test_split_log.json``,
 ``--test-log`` to choose another). The report prints the fingerprint and that date, and says
 "test split seen before this knowledge version" when the test split had already run with an
 earlier version: the knowledge may then have been edited after its test results were seen.
@@ -43,7 +43,8 @@ def _read(path: Path) -> list[dict[str, Any]]:
 
 
 def record_test_run(path: Path, records: list[dict[str, Any]], today: str | None = None) -> None:
-    """Append (fingerprint, test split hash, date) for every pair of the test-split records not yet logged."""
+    """Append (fingerprint, test split hash, camera, date) for every triple of the test-split
+    records not yet logged."""
     from shapegrasp.objects.taskset import test_split_sha256
 
     test = [r for r in records if r.get("split") == "test" and r.get("status") == "ok"]
@@ -51,10 +52,11 @@ def record_test_run(path: Path, records: list[dict[str, Any]], today: str | None
         return
     split_hash = test_split_sha256()
     log = _read(path)
-    have = {(e.get("fingerprint"), e.get("test_split_sha256")) for e in log}
+    have = {(e.get("fingerprint"), e.get("test_split_sha256"), e.get("camera", "top-down")) for e in log}
     day = today or dt.datetime.now().isoformat(timespec="seconds")
-    new = [{"fingerprint": f, "test_split_sha256": split_hash, "first_run": day}
-           for f in sorted({fingerprint(r) for r in test} - {None}) if (f, split_hash) not in have]
+    runs = {(fingerprint(r), r.get("camera", "top-down")) for r in test if fingerprint(r) is not None}
+    new = [{"fingerprint": f, "test_split_sha256": split_hash, "camera": cam, "first_run": day}
+           for f, cam in sorted(runs) if (f, split_hash, cam) not in have]
     if new:
         Path(path).parent.mkdir(parents=True, exist_ok=True)
         write_json_atomic(Path(path), log + new)
@@ -77,6 +79,9 @@ def protocol_status(records: list[dict[str, Any]], log_path: str | Path | None) 
         earlier = sorted({e["fingerprint"] for e in log if first and e.get("first_run", "9999") < first
                           and e.get("fingerprint") != fp and str(e.get("fingerprint", "")).split(":")[0]
                           == fp.split(":")[0]})
-        out["versions"].append({"fingerprint": fp, "first_run_on_test": first,
+        cameras: dict[str, str] = {}
+        for e in sorted(mine, key=lambda e: e.get("first_run", "")):
+            cameras.setdefault(str(e.get("camera", "top-down")), e.get("first_run"))
+        out["versions"].append({"fingerprint": fp, "first_run_on_test": first, "first_run_per_camera": cameras,
                                 "seen_before": bool(earlier), "earlier_versions": earlier})
     return out

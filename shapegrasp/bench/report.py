@@ -44,8 +44,11 @@ def _not_run(metrics: dict[str, Any], name: str, what: str | None) -> str:
 
 
 def _main_backend(metrics: dict[str, Any]) -> str | None:
-    split = (metrics.get("settings") or {}).get("split", "paper")
-    main = (((metrics.get("splits") or {}).get(split) or {}).get("variants") or {}).get("main") or {}
+    from .summary import split_key
+
+    s = metrics.get("settings") or {}
+    key = split_key(s.get("split", "paper"), s.get("camera", "top-down"))
+    main = (((metrics.get("splits") or {}).get(key) or {}).get("variants") or {}).get("main") or {}
     return main.get("backend")
 
 
@@ -108,18 +111,22 @@ def render_report(metrics: dict[str, Any]) -> str:
     s = metrics.get("settings", {})
     main = _m(metrics, "main")
     out = ["# ShapeGrasp benchmark (simulation)", "",
-           f"- last run: split `{s.get('split', 'paper')}`, suite `{s.get('suite')}`, {s.get('n_items')} runs, "
+           f"- last run: split `{s.get('split', 'paper')}`, camera `{s.get('camera', 'top-down')}`, suite "
+           f"`{s.get('suite')}`, {s.get('n_items')} runs ({s.get('phrasings', 'all')} phrasings), "
            f"seed {s.get('seed')}, segmenter `{s.get('segmenter')}`, executor "
            f"{'jaco_sim (lift attempted)' if s.get('executor') else 'off'}",
            f"- pipeline overrides: `{' '.join(s.get('overrides') or []) or '(defaults)'}`",
            f"- main variant's reasoner backend: `{_main_backend(metrics) or 'n/a'}`", "",
            "Read these numbers as what they are: simulated objects built from labelled primitive "
-           "parts, rendered top-down by SAPIEN, scored against the simulator's exact part labels. "
+           "parts, rendered by SAPIEN (top-down, or obliquely among neighbour objects with `--camera "
+           "oblique`), scored against the simulator's exact part labels. "
            "The paper's numbers are from a real Kinova Jaco with an Oak-D SR camera and GPT-4; no "
            "parameter was tuned per item here.", ""]
     from .report_headline import headline, protocol
 
-    out += headline(metrics) + protocol(metrics)
+    from .report_cameras import camera_section
+
+    out += headline(metrics) + camera_section(metrics) + protocol(metrics)
     if not metrics.get("variants"):
         return "\n".join(out + _errors(metrics)) + "\n"
     out += ["## Table II analogue: main results (paper suite)", ""] + _table2(metrics) + [""]

@@ -1,6 +1,6 @@
 """The report's headline: every split's figures beside the baselines on the same items.
 
-For each split (dev, test, then the paper suite) one table: the pipeline, the object name
+For each split (dev, test, then the paper suite) and camera (top-down, then oblique) one table: the pipeline, the object name
 withheld, and the trivial baselines (random, largest, most elongated, nearest the
 centroid), with Part Selection (where the fingers close), strict and lenient Lift Success,
 lift within two attempts, paraphrase consistency and Part Identification; the table leads
@@ -16,6 +16,15 @@ BASELINE_TITLES = {"random": "random node (expected)", "largest": "largest node"
 SPLIT_TITLES = {"dev": "dev split (task set; knowledge and rules may be developed on it)",
                 "test": "test split (held out: categories, objects and phrasings nothing was tuned on)",
                 "paper": "paper suite (the 49 object-task pairs of Tables I-III)"}
+CAMERA_TITLES = {"oblique": "oblique camera (scene=sim_oblique: random azimuth, elevation 30-75 degrees, "
+                            "neighbours touching the object, stereo depth)"}
+
+
+def split_title(key: str) -> str:
+    """The heading of a metrics split key ('dev', 'dev@oblique')."""
+    split, _, camera = key.partition("@")
+    title = SPLIT_TITLES.get(split, split)
+    return f"{title}, {CAMERA_TITLES.get(camera, camera + ' camera')}" if camera else title
 
 
 def _f(x: Any, digits: int = 2) -> str:
@@ -60,8 +69,7 @@ def headline(metrics: dict[str, Any]) -> list[str]:
            "graph's nodes by a task-blind rule and use the same planner; 'object name withheld' is "
            "the pipeline with \"an object\" in the prompt. Paraphrase consistency: the share of tasks "
            "whose phrasings all had their grasp on the same part.", ""]
-    for split in ("dev", "test", "paper"):
-        entry = (metrics.get("splits") or {}).get(split)
+    for split, entry in (metrics.get("splits") or {}).items():
         main = ((entry or {}).get("variants") or {}).get("main")
         if not main:
             continue
@@ -70,7 +78,7 @@ def headline(metrics: dict[str, Any]) -> list[str]:
         lift = bool(m.get("n_lifts"))
         name, best = best_baseline(m, no_name)
         margin = None if best is None or m.get("part_selection") is None else m["part_selection"] - best
-        out += [f"### {SPLIT_TITLES[split]}: {m['n_items']} runs", "",
+        out += [f"### {split_title(split)}: {m['n_items']} runs", "",
                 f"**Margin over the best baseline (Part Selection): {_signed(margin)}** "
                 f"(ShapeGrasp {_f(m.get('part_selection'))} vs {name} {_f(best)}).", ""]
         head = "| Method | Part Sel. |" + (" Lift (strict) | Lift (lenient) | Lift (strict, 2 attempts) |" if lift else "")
@@ -120,5 +128,8 @@ def protocol(metrics: dict[str, Any]) -> list[str]:
         if v.get("seen_before"):
             line += (" — **test split seen before this knowledge version** (it ran with "
                      + ", ".join(f"`{e}`" for e in v["earlier_versions"]) + " earlier)")
+        cams = v.get("first_run_per_camera") or {}
+        if len(cams) > 1 or set(cams) - {"top-down"}:
+            line += " (" + ", ".join(f"{c}: {d}" for c, d in cams.items()) + ")"
         out.append(line)
     return out + [""]

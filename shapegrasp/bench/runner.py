@@ -35,7 +35,7 @@ def run_item(item: BenchItem, variant: Variant, settings: BenchSettings) -> dict
     category = make_object(task.object_id, settings.seed).category
     record: dict[str, Any] = {
         "variant": variant.name, "item_id": item.item_id, "index": item.index, "split": item.split,
-        "group": item.group, "phrasing": item.phrasing, "tags": list(item.tags),
+        "group": item.group, "phrasing": item.phrasing, "tags": list(item.tags), "camera": item.camera,
         "object_id": task.object_id, "category": category, "object": object_name(task.object_id),
         "task": task.task, "attributes": list(task.attributes), "accepted_parts": list(task.accepted_parts),
         "avoid_parts": list(task.avoid_parts), "variant_overrides": list(variant.overrides),
@@ -55,6 +55,10 @@ def run_item(item: BenchItem, variant: Variant, settings: BenchSettings) -> dict
             record["baselines"] = score_baselines(out.artifacts, cfg, task.accepted_parts, task.avoid_parts)
         dec = out.result.get("decomposition") or {}
         record["decomposition"] = {k: dec.get(k) for k in ("source", "gamma", "n_parts", "reason")}
+        source = out.artifacts["observation"].source
+        if source.get("camera") or source.get("clutter"):
+            record["view"] = {**(source.get("camera") or {}),
+                              "clutter": [c.get("object_id") for c in source.get("clutter") or []]}
         record["timings_s"] = dict(out.result.get("timings_s") or out.timings_s)
         record["backend"] = (out.result.get("reasoner") or {}).get("backend")
         record["llm_stats"] = {k: v for k, v in ((out.result.get("reasoner") or {}).get("llm_stats") or {}).items()
@@ -110,8 +114,11 @@ def components() -> Any:
 
 
 def check_same_settings(log: ResultsLog, variant: Variant, settings: BenchSettings) -> None:
-    """Refuse to mix results made with other overrides into one output folder."""
+    """Refuse to mix results made with other overrides into one output folder (per camera:
+    the two cameras' records may differ)."""
     for rec in log.for_variant(variant.name):
+        if rec.get("camera", "top-down") != settings.camera:
+            continue
         if (rec.get("variant_overrides") != list(variant.overrides)
                 or rec.get("user_overrides") != list(settings.overrides)
                 or rec.get("seed") != settings.seed
@@ -128,7 +135,8 @@ def run_variants(variants: list[Variant], settings: BenchSettings, *,
     """Run every pending (variant, item); returns the log and the variants left out, with why."""
     settings.out_dir.mkdir(parents=True, exist_ok=True)
     log = ResultsLog(settings.out_dir / "results.jsonl")
-    items = select_items(settings.tasks, settings.first, settings.split)
+    items = select_items(settings.tasks, settings.first, settings.split, phrasings=settings.phrasings,
+                         camera=settings.camera)
     unavailable: dict[str, str] = {}
     todo: list[tuple[Variant, BenchItem]] = []
     for v in variants:

@@ -22,3 +22,5 @@ class BenchSettings:
     retry_failed: bool = False
     jobs: int = 1  # items run at once, each in its own worker process
     baselines: bool = True  # also score the trivial baselines on every item's graph
+    camera: str = "top-down"  # top-down (scene=sim) | oblique (scene=sim_oblique); see items.CAMERAS
+    phrasings: str = "all"  # all | first: only each task's first phrasing

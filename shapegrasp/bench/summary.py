@@ -77,6 +77,16 @@ def per_key(records: list[dict[str, Any]], key: str) -> dict[str, Any]:
 
 
 SPLIT_ORDER = ("dev", "test", "paper")
+CAMERA_ORDER = ("top-down", "oblique")
+
+
+def split_key(split: str, camera: str = "top-down") -> str:
+    """The metrics' key of one split seen by one camera: 'dev', 'dev@oblique'."""
+    return split if camera == "top-down" else f"{split}@{camera}"
+
+
+def record_camera(record: dict[str, Any]) -> str:
+    return str(record.get("camera") or "top-down")
 
 
 def _variant_entry(name: str, recs: list[dict[str, Any]], v: Variant | None) -> dict[str, Any]:
@@ -92,8 +102,9 @@ def _variant_entry(name: str, recs: list[dict[str, Any]], v: Variant | None) -> 
 
 def build_metrics(log: ResultsLog, variants: list[Variant], unavailable: dict[str, str],
                   settings: dict[str, Any]) -> dict[str, Any]:
-    """metrics.json's content: per split (paper, dev, test), every variant's aggregate, the
-    main variant per category and per tag; the threshold series; the test-split protocol."""
+    """metrics.json's content: per split (paper, dev, test) and camera (key ``split_key``),
+    every variant's aggregate, the main variant per category and per tag; the two cameras
+    side by side on their common items; the threshold series; the test-split protocol."""
     from .protocol import protocol_status
     from .suites import experiments
 
@@ -101,9 +112,9 @@ def build_metrics(log: ResultsLog, variants: list[Variant], unavailable: dict[st
                            "paper": PAPER, "not_run": {}}
     known = {v.name: v for v in [*experiments().values(), *variants]}
     records = list(log)
-    splits = [sp for sp in SPLIT_ORDER if any(r.get("split", "paper") == sp for r in records)]
-    for split in splits:
-        recs = [r for r in records if r.get("split", "paper") == split]
+    present = {(r.get("split", "paper"), record_camera(r)) for r in records}
+    for split, camera in [(sp, cam) for sp in SPLIT_ORDER for cam in CAMERA_ORDER if (sp, cam) in present]:
+        recs = [r for r in records if r.get("split", "paper") == split and record_camera(r) == camera]
         names = list(dict.fromkeys([v.name for v in variants] + [str(r.get("variant")) for r in recs]))
         entry: dict[str, Any] = {"variants": {}}
         for name in names:
@@ -114,7 +125,8 @@ def build_metrics(log: ResultsLog, variants: list[Variant], unavailable: dict[st
         if main:
             entry["per_category"] = per_key(main, "category")
             entry["per_tag"] = per_key(main, "tags") if split != "paper" else {}
-        out["splits"][split] = entry
+        out["splits"][split_key(split, camera)] = entry
+    out["cameras"] = camera_comparison(records)
     out["variants"] = (out["splits"].get("paper") or {}).get("variants", {})
     if "paper" in out["splits"] and "per_category" in out["splits"]["paper"]:
         out["per_category"] = out["splits"]["paper"]["per_category"]
@@ -127,6 +139,47 @@ def build_metrics(log: ResultsLog, variants: list[Variant], unavailable: dict[st
     out["threshold"] = threshold_series(log, bool(settings.get("executor")))
     out["protocol"] = protocol_status(records, settings.get("test_log"))
     return out
+
+
+def camera_comparison(records: list[dict[str, Any]]) -> dict[str, Any]:
+    """Per split run with both cameras: each camera's aggregates of every variant over the items
+    both cameras ran (matched by the item id without its camera suffix)."""
+    from .items import base_item_id
+
+    out: dict[str, Any] = {}
+    for split in SPLIT_ORDER:
+        by_cam = {cam: [r for r in records if r.get("split", "paper") == split and record_camera(r) == cam
+                        and _gamma_of(str(r.get("variant", ""))) is None] for cam in CAMERA_ORDER}
+        if not all(by_cam.values()):
+            continue
+        keys = {cam: {(r.get("variant"), base_item_id(str(r.get("item_id")))) for r in rs} for cam, rs in by_cam.items()}
+        common = set.intersection(*keys.values())
+        if not common:
+            continue
+        entry: dict[str, Any] = {"n_common": {}, "only": {cam: len(k - common) for cam, k in keys.items()},
+                                 "variants": {}}
+        for name in dict.fromkeys(v for v, _ in sorted(common)):
+            entry["variants"][name] = {
+                cam: aggregate([r for r in rs if (r.get("variant"), base_item_id(str(r.get("item_id")))) in common
+                                and r.get("variant") == name]) for cam, rs in by_cam.items()}
+            entry["n_common"][name] = sum(1 for v, _ in common if v == name)
+        entry["views"] = view_summary([r for r in by_cam["oblique"] if r.get("variant") == "main"
+                                       and ("main", base_item_id(str(r.get("item_id")))) in common])
+        out[split] = entry
+    return out
+
+
+def view_summary(records: list[dict[str, Any]]) -> dict[str, Any]:
+    """The oblique views of the records (``record["view"]``): elevation range and median, neighbours."""
+    import statistics
+
+    views = [r["view"] for r in records if isinstance(r.get("view"), dict)]
+    elev = [float(v["elevation_deg"]) for v in views if v.get("elevation_deg") is not None]
+    if not views:
+        return {"n": 0}
+    return {"n": len(views), "elevation_min": min(elev, default=None), "elevation_max": max(elev, default=None),
+            "elevation_median": statistics.median(elev) if elev else None,
+            "clutter_mean": sum(len(v.get("clutter") or []) for v in views) / len(views)}
 
 
 def write_outputs(out_dir: Path, log: ResultsLog, variants: list[Variant],

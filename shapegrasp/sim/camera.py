@@ -1,4 +1,5 @@
-"""The overhead RGB-D camera: its pose (OpenCV convention), intrinsics and rendered pictures.
+"""The RGB-D camera: its pose (OpenCV convention; overhead or on a sphere around the object),
+intrinsics and rendered pictures, and the passive-stereo depth sensor model.
 
 SAPIEN's camera frame has x forward, y left, z up; OpenCV's has x right, y down, z forward.
 ``camera_to_world`` everywhere in ShapeGrasp is the OpenCV one.
@@ -40,6 +41,34 @@ def overhead_pose(target_xy, table_top_z: float, height_m: float, tilt_deg: floa
     tx, ty = target_xy
     back = height_m * np.tan(np.radians(tilt_deg))
     return look_at([tx + back, ty, table_top_z + height_m], [tx, ty, table_top_z])
+
+
+def orbit_pose(target, elevation_deg: float, azimuth_deg: float, distance_m: float) -> np.ndarray:
+    """OpenCV camera_to_world of a camera on a sphere of radius ``distance_m`` around ``target``.
+
+    ``elevation_deg``: the angle of the optical axis with the table plane (90 = straight down);
+    ``azimuth_deg``: the direction from the target to the camera about the vertical, from world
+    +x (0 = the side across the table from the robot, which stands at -x). World up is image
+    up: a vertical edge through the target is a vertical image line, its top above its foot.
+    Straight down (90) the image's down direction is the camera's azimuth direction.
+    """
+    e, a = np.radians(elevation_deg), np.radians(azimuth_deg)
+    towards_camera = np.array([np.cos(e) * np.cos(a), np.cos(e) * np.sin(a), np.sin(e)])
+    t = np.asarray(target, dtype=float)
+    # image down: world down plus the horizontal direction to the camera's foot; this lies in
+    # the vertical plane of the optical axis, so it is world down projected into the image
+    # (and stays defined when looking straight down)
+    return look_at(t + distance_m * towards_camera, t, image_down_hint=(np.cos(a), np.sin(a), -1.0))
+
+
+def view_angles(camera_to_world: np.ndarray) -> tuple[float, float]:
+    """(elevation, azimuth) in degrees of a camera pose: the optical axis' angle with the table
+    plane (90 = straight down) and the direction from the viewed point to the camera about the
+    vertical, from world +x (0 when looking straight down along no horizontal direction)."""
+    z = np.asarray(camera_to_world, dtype=float)[:3, 2]
+    elevation = float(np.degrees(np.arcsin(np.clip(-z[2], -1.0, 1.0))))
+    azimuth = float(np.degrees(np.arctan2(-z[1], -z[0]))) % 360.0 if np.hypot(z[0], z[1]) > 1e-9 else 0.0
+    return elevation, azimuth
 
 
 def intrinsics_for(width: int, height: int, fovy_deg: float) -> CameraIntrinsics:

@@ -1,14 +1,21 @@
 """One object on a table, settled under gravity and seen by the RGB-D camera (scene=sim).
 
-The object is placed with a seeded random yaw and offset; the frame gives RGB, metric
-depth, the exact object mask and per-pixel ground-truth part labels. The depth is what a
-passive stereo sensor would report (``depth_model: stereo``, :class:`StereoSensor`) or the
-rendered depth (``ideal``), plus seeded range noise.
+The object is placed with a seeded random yaw and offset, optionally with neighbour objects
+touching it (clutter, :mod:`.clutter`); the camera is overhead or on a sphere around the
+object (``camera_placement: orbit``, elevation and azimuth given or drawn). The frame gives
+RGB, metric depth, the exact object mask and per-pixel ground-truth part labels of the
+target alone. The depth is what a passive stereo sensor would report (``depth_model:
+stereo``, :class:`StereoSensor`) or the rendered depth (``ideal``), plus seeded range noise.
+
+Random draws: the object's pose from ``seed``; the orbit camera's elevation and azimuth and
+the clutter from (``seed``, the object id), so every task on one object sees one scene.
 
 The parameters ``p`` are the ``sim`` scene plugin's ``Params`` (see ``plugins/scene/sim.py``).
 """
 from __future__ import annotations
 
+import zlib
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import cv2
@@ -16,8 +23,11 @@ import numpy as np
 
 from ..artifacts import GroundTruthParts, Observation
 from ..errors import StageError
-from .handle import SimulationHandle
+from .handle import PlacedObject, SimulationHandle
 from .object_spec import ObjectSpec, TaskSpec
+
+# (candidate object ids, a builder) the neighbours may be drawn from besides plain shapes
+NeighbourCatalog = tuple[Sequence[str], Callable[[str], ObjectSpec]]
 
 
 def interior_points(mask: np.ndarray, n: int) -> list[tuple[int, int]]:
@@ -32,13 +42,36 @@ def interior_points(mask: np.ndarray, n: int) -> list[tuple[int, int]]:
     return [(int(u[c]), int(v[c])) for c in chosen]
 
 
-def render_catalog_scene(spec: ObjectSpec, name: str, task: TaskSpec | None, p: Any, seed: int
+def scene_rng(seed: int, object_id: str, stream: int) -> np.random.Generator:
+    """The generator of one kind of draw (3: clutter, 4: camera view) for (seed, object)."""
+    return np.random.default_rng([int(seed) & 0xFFFFFFFF, zlib.crc32(object_id.encode("utf-8")), stream])
+
+
+def view_angles_for(p: Any, seed: int, object_id: str) -> tuple[float, float]:
+    """(elevation, azimuth) in degrees of the orbit camera: as given, or drawn (elevation
+    uniform in ``camera_elevation_range_deg``, azimuth uniform in [0, 360))."""
+    rng = scene_rng(seed, object_id, 4)
+    lo, hi = p.camera_elevation_range_deg
+    e_draw, a_draw = float(rng.uniform(lo, hi)), float(rng.uniform(0.0, 360.0))
+    elevation = e_draw if p.camera_elevation_deg is None else float(p.camera_elevation_deg)
+    azimuth = a_draw if p.camera_azimuth_deg is None else float(p.camera_azimuth_deg)
+    return elevation, azimuth % 360.0
+
+
+def render_catalog_scene(spec: ObjectSpec, name: str, task: TaskSpec | None, p: Any, seed: int,
+                         neighbour_catalog: NeighbourCatalog | None = None,
                          ) -> tuple[Observation, SimulationHandle, np.ndarray]:
     """(observation, the handle an executor rebuilds the world from, the rendered RGB) of
     ``spec`` (its catalog name ``name``; ``task``: the catalog's task spec, for the accepted
-    parts and attributes, or None)."""
-    from .camera import Camera, overhead_pose
-    from .scene_builder import build_world, pose_tuple, random_object_pose, settle
+    parts and attributes, or None); ``neighbour_catalog``: objects clutter may be drawn from."""
+    from .camera import Camera, orbit_pose, overhead_pose
+    from .scene_builder import (
+        build_world,
+        pose_from_tuple,
+        pose_tuple,
+        random_object_pose,
+        settle,
+    )
 
     handle = SimulationHandle(object_spec=spec, object_pose=(0, 0, 0, 1, 0, 0, 0), seed=seed, task=p.task,
                               accepted_parts=list(task.accepted_parts) if task else [])
@@ -46,13 +79,22 @@ def render_catalog_scene(spec: ObjectSpec, name: str, task: TaskSpec | None, p: 
     pose = random_object_pose(rng, handle.table_center_xy, handle.table_top_z, p.max_offset_m, drop_m=0.0005)
     if not p.random_yaw:
         pose.set_q([1.0, 0.0, 0.0, 0.0])
+    orbit = p.camera_placement == "orbit"
+    elevation, azimuth = view_angles_for(p, seed, spec.object_id) if orbit else (90.0 - p.camera_tilt_deg, 0.0)
+    placed = _clutter(p, spec, pose, handle, azimuth, seed, neighbour_catalog) if p.clutter else []
     try:
         world = build_world(spec, pose, timestep=handle.timestep, table_half_size=handle.table_half_size,
                             table_center_xy=handle.table_center_xy, table_top_z=handle.table_top_z,
-                            table_color=handle.table_color, render=True)
+                            table_color=handle.table_color, render=True,
+                            clutter=[(c_spec, pose_from_tuple(c_pose)) for c_spec, c_pose, _ in placed])
         settle(world)
         handle.object_pose = pose_tuple(world.body.entity_pose)
-        c2w = overhead_pose(handle.table_center_xy, handle.table_top_z, p.camera_height_m, p.camera_tilt_deg)
+        handle.clutter = [PlacedObject(spec=c_spec, pose=pose_tuple(body.entity_pose))
+                          for (c_spec, _, _), body in zip(placed, world.clutter)]
+        if orbit:
+            c2w = orbit_pose(_aim_point(spec, handle), elevation, azimuth, p.camera_distance_m)
+        else:
+            c2w = overhead_pose(handle.table_center_xy, handle.table_top_z, p.camera_height_m, p.camera_tilt_deg)
         cam = Camera(world.scene, c2w, p.width, p.height, p.fovy_deg)
         frame = cam.render()
     except RuntimeError as exc:
@@ -65,15 +107,24 @@ def render_catalog_scene(spec: ObjectSpec, name: str, task: TaskSpec | None, p: 
     mask = part_ids > 0
     if not mask.any():
         raise StageError(f"the object {spec.object_id!r} is not visible from the camera; "
-                         f"reduce scene.max_offset_m or raise scene.camera_height_m")
+                         f"reduce scene.max_offset_m or move the camera (scene.camera_height_m, "
+                         f"scene.camera_distance_m)")
     depth, sensor_counts = frame.depth, {}
     if p.depth_model == "stereo":
-        depth, sensor_counts = _stereo(p, frame.depth, part_ids, spec, cam, c2w, handle.table_top_z, seed)
+        materials = _materials(part_ids, spec, frame.shape_ids, world.clutter_materials)
+        depth, sensor_counts = _stereo(p, frame.depth, materials, cam, c2w, handle.table_top_z, seed)
     if p.depth_noise_m > 0:
         noise_rng = np.random.default_rng([seed, 1])
         scale = (np.nan_to_num(depth, nan=0.0) / p.camera_height_m) ** 2
         depth = (depth + noise_rng.normal(0.0, p.depth_noise_m, depth.shape) * scale).astype(np.float32)
     attrs = list(p.object_attributes) or (list(task.attributes) if task else [])
+    extra: dict[str, Any] = {}
+    if orbit:
+        extra["camera"] = {"placement": "orbit", "elevation_deg": round(elevation, 3),
+                           "azimuth_deg": round(azimuth, 3), "distance_m": p.camera_distance_m}
+    if p.clutter:
+        extra["clutter"] = [{"object_id": c.spec.object_id, "gap_m": round(gap, 5)}
+                            for c, (_, _, gap) in zip(handle.clutter, placed)]
     obs = Observation(
         rgb=frame.rgb, depth=depth, intrinsics=cam.intrinsics, in_points=interior_points(mask, p.n_in_points),
         object_name=name, task=p.task, object_attributes=attrs, given_mask=mask, camera_to_world=c2w,
@@ -82,17 +133,50 @@ def render_catalog_scene(spec: ObjectSpec, name: str, task: TaskSpec | None, p: 
                                       object_id=spec.object_id),
         source={"simulator": "sapien", "object_id": spec.object_id, "seed": seed,
                 "object_pose": list(handle.object_pose), "accepted_parts": handle.accepted_parts,
-                "depth_model": p.depth_model, **sensor_counts})
+                "depth_model": p.depth_model, **extra, **sensor_counts})
     return obs, handle, frame.rgb
 
 
-def _stereo(p: Any, depth, part_ids, spec, cam, c2w, table_top_z: float, seed: int):
-    from .camera import StereoSensor, stereo_depth
+def _clutter(p: Any, spec: ObjectSpec, pose: Any, handle: SimulationHandle, camera_azimuth: float, seed: int,
+             catalog: NeighbourCatalog | None) -> list[tuple[ObjectSpec, tuple[float, ...], float]]:
+    """The neighbours and where they stand (before settling), touching the target's footprint."""
+    from .clutter import footprint, neighbour_specs, place_neighbours
+
+    rng = scene_rng(seed, spec.object_id, 3)
+    ids, build = catalog if catalog is not None else ((), None)
+    ids = [i for i in ids if i != spec.object_id]
+    specs = neighbour_specs(rng, p.clutter, p.clutter_from, ids, build, p.clutter_max_size_m)
+    target = footprint(spec, pose.p, pose.q, handle.table_top_z)
+    return place_neighbours(rng, target, specs, gap_max_m=p.clutter_gap_m, camera_azimuth_deg=camera_azimuth,
+                            clear_half_angle_deg=p.clutter_clear_view_deg, table_top_z=handle.table_top_z)
+
+
+def _aim_point(spec: ObjectSpec, handle: SimulationHandle) -> np.ndarray:
+    """Where the orbit camera looks: the centre of the settled object's bounding box."""
+    from .clutter import footprint
+
+    fp = footprint(spec, handle.object_pose[:3], handle.object_pose[3:], handle.table_top_z)
+    cx, cy = fp.centre()
+    return np.array([cx, cy, handle.table_top_z + fp.top / 2.0])
+
+
+def _materials(part_ids: np.ndarray, spec: ObjectSpec, shape_ids: np.ndarray, clutter: dict[int, int]) -> np.ndarray:
+    """(H, W) each pixel's surface material (index into MATERIALS): the target's parts, the
+    neighbours' surfaces, matte elsewhere (the table)."""
     from .object_spec import MATERIALS
+
+    material_of_part = np.array([0] + [MATERIALS.index(part.material) for part in spec.parts])
+    out = material_of_part[part_ids]
+    for sid, m in clutter.items():
+        out[shape_ids == sid] = m
+    return out
+
+
+def _stereo(p: Any, depth, materials, cam, c2w, table_top_z: float, seed: int):
+    from .camera import StereoSensor, stereo_depth
 
     sensor = StereoSensor(dropout_glossy=p.dropout_glossy, dropout_metal=p.dropout_metal,
                           dropout_glass=p.dropout_glass, glass_see_through=p.glass_see_through,
                           baseline_m=p.stereo_baseline_m, blob_px=p.dropout_blob_px)
-    material_of_part = np.array([0] + [MATERIALS.index(part.material) for part in spec.parts])
-    return stereo_depth(depth, material_of_part[part_ids], sensor, intrinsics=cam.intrinsics,
+    return stereo_depth(depth, materials, sensor, intrinsics=cam.intrinsics,
                         camera_to_world=c2w, table_top_z=table_top_z, rng=np.random.default_rng([seed, 2]))

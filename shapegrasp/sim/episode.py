@@ -69,13 +69,14 @@ class _Recorder:
                         by_link.setdefault(names[i], set()).add(self.world.part_names[k - 1])
         return parts, links
 
-    def robot_hits(self) -> list[str]:
-        """'link -> object|table' for every arm or hand link pressing on the object or the table now."""
+    def robot_hits(self, what: tuple[str, ...] = ("object", "table", "clutter")) -> list[str]:
+        """'link -> object|table|clutter_<k>' for every arm or hand link pressing on one of ``what``
+        (entity names or their prefix before '_') now."""
         hits = set()
         for c in self.world.scene.get_contacts():
             names = [b.entity.name for b in c.bodies]
             for i in (0, 1):
-                if names[i].startswith("j2n6s300_") and names[1 - i] in ("object", "table") \
+                if names[i].startswith("j2n6s300_") and names[1 - i].split("_")[0] in what \
                         and any(np.linalg.norm(p.impulse) > 0 for p in c.points):
                     hits.add(f"{names[i][len('j2n6s300_'):]} -> {names[1 - i]}")
         return sorted(hits)
@@ -99,7 +100,8 @@ def run_episode(handle: SimulationHandle, T_grasp: np.ndarray, cfg: EpisodeConfi
     rng = np.random.default_rng(handle.seed)
     world = build_world(handle.object_spec, pose_from_tuple(handle.object_pose), timestep=handle.timestep,
                         table_half_size=handle.table_half_size, table_center_xy=handle.table_center_xy,
-                        table_top_z=handle.table_top_z, table_color=handle.table_color, render=True)
+                        table_top_z=handle.table_top_z, table_color=handle.table_color, render=True,
+                        clutter=[(c.spec, pose_from_tuple(c.pose)) for c in handle.clutter])
     base = np.eye(4)
     c, s = np.cos(handle.robot_base_yaw), np.sin(handle.robot_base_yaw)
     base[:3, :3] = [[c, -s, 0], [s, c, 0], [0, 0, 1]]
@@ -138,6 +140,8 @@ def run_episode(handle: SimulationHandle, T_grasp: np.ndarray, cfg: EpisodeConfi
     frame_at = set(np.linspace(0, total - 1, cfg.frames).astype(int)) if cam is not None else set()
     # the object was at rest (asleep) when the scene rendered it: it stays so until touched
     world.body.put_to_sleep()
+    for body in world.clutter:
+        body.put_to_sleep()
     z0 = float(world.body.entity_pose.p[2])
     rec = _Recorder(world, jaco)
     jaco.teleport(home, closure=0.0)
@@ -190,6 +194,8 @@ def run_episode(handle: SimulationHandle, T_grasp: np.ndarray, cfg: EpisodeConfi
                 hit = rec.object_contacts()[1]
                 if hit:
                     details.setdefault("hit_during_descent", sorted(hit))
+                if world.clutter and (near := rec.robot_hits(("clutter",))):
+                    details.setdefault("hit_clutter_during_descent", near)
             if phase not in ("approach", "descend") and step % 5 == 0:
                 at_end = phase == "hold" and k >= n - 25
                 parts, links = rec.object_contacts(hold_by_link if at_end else None)

@@ -3,10 +3,18 @@ from __future__ import annotations
 
 from typing import Any
 
-from pydantic import Field
+from pydantic import BaseModel, Field
 
 from ..artifacts.base import Artifact
 from .object_spec import ObjectSpec
+
+
+class PlacedObject(BaseModel):
+    """A neighbour object (clutter) at rest on the table: what it is and where (world pose
+    x, y, z, qw, qx, qy, qz)."""
+
+    spec: ObjectSpec
+    pose: tuple[float, float, float, float, float, float, float]
 
 
 class SimulationHandle(Artifact):
@@ -14,7 +22,8 @@ class SimulationHandle(Artifact):
 
     The rebuild is deterministic: the same object (parts, colours, densities), resting at
     ``object_pose`` (the pose after settling, world frame, position + quaternion wxyz) on
-    the same table, with the same physics settings. The world frame has z up and the
+    the same table, with the same physics settings, and the neighbour objects (``clutter``)
+    where they settled. The world frame has z up and the
     table top at z = ``table_top_z``.
     """
 
@@ -32,10 +41,12 @@ class SimulationHandle(Artifact):
     seed: int = 0
     accepted_parts: list[str] = []  # parts a correct grasp may use for the task, when known
     task: str = ""
+    clutter: list[PlacedObject] = []  # neighbour objects (physical, not the target's ground truth)
 
     def result_fields(self) -> dict[str, Any]:
         return {"simulation": {"object_id": self.object_spec.object_id,
                                "category": self.object_spec.category,
                                "parts": self.object_spec.part_names(),
                                "object_pose": list(self.object_pose), "seed": self.seed,
-                               "accepted_parts": list(self.accepted_parts)}}
+                               "accepted_parts": list(self.accepted_parts),
+                               **({"clutter": [c.spec.object_id for c in self.clutter]} if self.clutter else {})}}

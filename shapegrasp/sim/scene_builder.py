@@ -1,16 +1,18 @@
-"""Build the SAPIEN world: physics settings, a table and one object made of labelled parts.
+"""Build the SAPIEN world: physics settings, a table, one object made of labelled parts and
+optionally neighbour objects (clutter, entities ``clutter_<k>``).
 
 Every collision shape of the object carries its part's index + 1 in the fourth collision
 group word, so a contact can be traced back to the part it touched. Collision groups
 (word 0 = what a shape is, word 1 = what it collides with) keep the arm's links out of
-the table and out of each other; the hand and fingers collide with table and object.
+the table and out of each other; the hand and fingers collide with table and object. Clutter
+collides like the object, and its shapes carry part tag 0 (no part of the target).
 """
 from __future__ import annotations
 
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Sequence
 
 import numpy as np
 
@@ -37,6 +39,9 @@ class World:
     part_names: list[str]
     render_ids: dict[int, int] = field(default_factory=dict)  # render shape id -> part index + 1
     robot: Any = None
+    clutter: list[Any] = field(default_factory=list)  # the neighbours' PhysxRigidDynamicComponents
+    # render shape id -> index into MATERIALS of the neighbours' surfaces (for the depth sensor)
+    clutter_materials: dict[int, int] = field(default_factory=dict)
 
 
 def configure_physics(timestep: float) -> None:
@@ -111,8 +116,10 @@ def _convex_file(part: PartSpec, folder: Path, index: int) -> str:
     return str(path)
 
 
-def build_object(scene: Any, spec: ObjectSpec, pose: Any, render: bool = True) -> tuple[Any, Any]:
-    """One dynamic rigid body with one collision (+ visual) shape per part."""
+def build_object(scene: Any, spec: ObjectSpec, pose: Any, render: bool = True, name: str = "object",
+                 tag_parts: bool = True) -> tuple[Any, Any]:
+    """One dynamic rigid body with one collision (+ visual) shape per part; with ``tag_parts``
+    each shape carries its part index + 1 (else 0)."""
     import sapien
 
     builder = scene.create_actor_builder()
@@ -140,20 +147,21 @@ def build_object(scene: Any, spec: ObjectSpec, pose: Any, render: bool = True) -
                 builder.add_visual_from_file(path, p, material=sapien.render.RenderMaterial(base_color=colour),
                                              name=part.name)
     builder.set_initial_pose(pose)
-    obj = builder.build(name="object")
+    obj = builder.build(name=name)
     body = obj.find_component_by_type(sapien.physx.PhysxRigidDynamicComponent)
     # PhysX has no rolling resistance: without damping a round part lying on the table rolls away
     body.set_angular_damping(ANGULAR_DAMPING)
     for i, shape in enumerate(body.get_collision_shapes()):
         g = GROUPS["object"]
-        shape.set_collision_groups([g[0], g[1], 0, i + 1])
+        shape.set_collision_groups([g[0], g[1], 0, i + 1 if tag_parts else 0])
     return obj, body
 
 
 def build_world(spec: ObjectSpec, object_pose: Any, *, timestep: float, table_half_size=(0.45, 0.45, 0.02),
                 table_center_xy=(0.0, 0.0), table_top_z: float = 0.0, table_color=(0.62, 0.55, 0.45),
-                render: bool = True) -> World:
-    """Table + object; the object at ``object_pose`` (a sapien.Pose)."""
+                render: bool = True, clutter: Sequence[tuple[ObjectSpec, Any]] = ()) -> World:
+    """Table + object; the object at ``object_pose`` (a sapien.Pose); ``clutter``: neighbour
+    objects, (spec, sapien.Pose) each."""
     import sapien
 
     scene = new_scene(timestep, render=render)
@@ -173,6 +181,15 @@ def build_world(spec: ObjectSpec, object_pose: Any, *, timestep: float, table_ha
         for shape in rb.render_shapes:
             if shape.name in names:
                 world.render_ids[int(shape.per_scene_id)] = names.index(shape.name) + 1
+    for k, (c_spec, c_pose) in enumerate(clutter):
+        entity, c_body = build_object(scene, c_spec, c_pose, render=render, name=f"clutter_{k}", tag_parts=False)
+        world.clutter.append(c_body)
+        if render:
+            from .object_spec import MATERIALS
+
+            material = {p.name: MATERIALS.index(p.material) for p in reversed(c_spec.parts)}
+            for shape in entity.find_component_by_type(sapien.render.RenderBodyComponent).render_shapes:
+                world.clutter_materials[int(shape.per_scene_id)] = material.get(shape.name, 0)
     return world
 
 
