@@ -1,13 +1,14 @@
 """Time mask -> parts for the 2D and 3D decomposers on a 1280x800 frame, cache off.
 
-The frame is synthetic: a hammer-like T (a 28 cm handle 2.5 cm tall, a 12 cm head 4 cm
-tall) on a table tilted 25 degrees towards a camera 65 cm away, ray-cast into a depth
-image with 1 mm noise. Also a screwdriver (12 cm handle 3 cm tall, 13 cm shaft 8 mm thick), where the
-search needs several thresholds, and a convex block, where it runs all the way to the
-floor (the worst case). Prints the median seconds per step (meshing, CoACD, projection)
-over the runs and the speed-up over the official ShapeGrasp code (22 s 2D, 89 s 3D).
+The frames are synthetic, ray-cast into a depth image with 1 mm noise: a hammer-like T (a
+28 cm handle 2.5 cm tall, a 12 cm head 4 cm tall) on a table tilted 25 degrees towards a
+camera 65 cm away; a screwdriver (12 cm handle 3 cm tall, 13 cm shaft 8 mm thick), where
+the search needs several thresholds; a convex block (15 x 8 x 5 cm), also with the table
+tilted 55 degrees (an oblique view); a hollow mug (9.5 cm, open top, C-shaped handle) at 25
+and 45 degrees. Prints the median seconds per step (meshing, CoACD, projection) over the
+runs and the speed-up over the official ShapeGrasp code (22 s 2D, 89 s 3D).
 
-    .venv/bin/python benchmarks/bench_decomposition.py [--runs 5]
+    .venv/bin/python benchmarks/bench_decomposition.py [--runs 5] [--scene mug]
 """
 from __future__ import annotations
 
@@ -26,17 +27,61 @@ from shapegrasp.registry import registry
 OFFICIAL_S = {"2d": 22.0, "3d": 89.0}
 
 
-# Boxes (x0, x1, y0, y1, height) in table metres.
-SCENES = {
-    "hammer": ((-0.16, 0.12, -0.0125, 0.0125, 0.025), (0.10, 0.14, -0.06, 0.06, 0.04)),
-    "screwdriver": ((-0.12, 0.0, -0.015, 0.015, 0.03), (0.0, 0.13, -0.004, 0.004, 0.008)),
-    "block": ((-0.075, 0.075, -0.04, 0.04, 0.05),),  # convex: the search runs to the floor
-}
+# Primitives in table metres: ("box", x0, x1, y0, y1, top[, bottom]) or ("cup", cx, cy, radius, wall,
+# height, floor): an open cylindrical cup (its inside is hollow down to a floor `floor` thick).
+HAMMER = (("box", -0.16, 0.12, -0.0125, 0.0125, 0.025), ("box", 0.10, 0.14, -0.06, 0.06, 0.04))
+SCREWDRIVER = (("box", -0.12, 0.0, -0.015, 0.015, 0.03), ("box", 0.0, 0.13, -0.004, 0.004, 0.008))
+BLOCK = (("box", -0.075, 0.075, -0.04, 0.04, 0.05),)  # convex: no search needed
+MUG = (("cup", -0.01, 0.0, 0.042, 0.005, 0.095, 0.008),  # a hollow mug with a C-shaped handle
+       ("box", 0.03, 0.07, -0.006, 0.006, 0.085, 0.07), ("box", 0.03, 0.07, -0.006, 0.006, 0.03, 0.015),
+       ("box", 0.058, 0.07, -0.006, 0.006, 0.085, 0.015))
+# scene -> (primitives, table tilt towards the camera in degrees; 90 - tilt is the camera's elevation)
+SCENES = {"hammer": (HAMMER, 25.0), "screwdriver": (SCREWDRIVER, 25.0), "block": (BLOCK, 25.0),
+          "block_oblique": (BLOCK, 55.0), "mug": (MUG, 25.0), "mug_oblique": (MUG, 45.0)}
 
 
-def hammer_frame(w: int = 1280, h: int = 800, tilt_deg: float = 25.0, noise_m: float = 0.001, seed: int = 0,
-                 boxes=SCENES["hammer"]):
-    """Ray-cast boxes standing on a tilted table plane; returns (obs, mask, points)."""
+def _slab(o, d, lo, hi):
+    """Entry/exit ray parameters of the axis-aligned box [lo, hi] (rays o + t d, (..., 3))."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t1, t2 = (lo - o) / d, (hi - o) / d
+    return np.nanmax(np.minimum(t1, t2), axis=-1), np.nanmin(np.maximum(t1, t2), axis=-1)
+
+
+def _cylinder(o, d, cx, cy, r, z0, z1):
+    """Entry/exit of the vertical cylinder of radius r about (cx, cy), z0 <= z <= z1."""
+    px, py = o[..., 0] - cx, o[..., 1] - cy
+    a = d[..., 0] ** 2 + d[..., 1] ** 2
+    b = px * d[..., 0] + py * d[..., 1]
+    disc = b * b - a * (px * px + py * py - r * r)
+    root = np.sqrt(np.maximum(disc, 0.0))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ta, tb = (-b - root) / a, (-b + root) / a
+        za, zb = (z0 - o[..., 2]) / d[..., 2], (z1 - o[..., 2]) / d[..., 2]
+    t0 = np.maximum(ta, np.minimum(za, zb))
+    t1 = np.minimum(tb, np.maximum(za, zb))
+    return np.where(disc > 0, t0, np.inf), np.where(disc > 0, t1, -np.inf)
+
+
+def _hit(o, d, prim):
+    """Ray parameter of the first surface of one primitive (inf where the ray misses it)."""
+    if prim[0] == "box":
+        x0, x1, y0, y1, top = prim[1:6]
+        bottom = prim[6] if len(prim) > 6 else 0.0
+        t0, t1 = _slab(o, d, np.array([x0, y0, bottom]), np.array([x1, y1, top]))
+        return np.where((t1 >= t0) & (t0 > 0), t0, np.inf)
+    _, cx, cy, r, wall, hh, floor = prim
+    a0, a1 = _cylinder(o, d, cx, cy, r, 0.0, hh)
+    b0, b1 = _cylinder(o, d, cx, cy, r - wall, floor, hh + 1.0)  # the cavity, open at the top
+    outer = (a1 >= a0) & (a0 > 0)
+    in_cavity = (b1 >= b0) & (a0 >= b0) & (a0 <= b1)
+    t = np.where(in_cavity, np.where(b1 < a1, b1, np.inf), a0)
+    return np.where(outer, t, np.inf)
+
+
+def scene_frame(scene: str = "hammer", w: int = 1280, h: int = 800, noise_m: float = 0.001, seed: int = 0):
+    """Ray-cast one of SCENES standing on a table tilted towards a camera 65 cm away;
+    returns (obs, mask, points) with the true support plane."""
+    prims, tilt_deg = SCENES[scene]
     intr = CameraIntrinsics(fx=0.9 * w, fy=0.9 * w, cx=(w - 1) / 2, cy=(h - 1) / 2)
     t = np.radians(tilt_deg)
     n = np.array([0.0, -np.sin(t), -np.cos(t)])  # table normal, towards the camera
@@ -46,19 +91,13 @@ def hammer_frame(w: int = 1280, h: int = 800, tilt_deg: float = 25.0, noise_m: f
     u, v = np.meshgrid(np.arange(w), np.arange(h))
     d = np.stack([(u - intr.cx) / intr.fx, (v - intr.cy) / intr.fy, np.ones_like(u, float)], -1)
     dl = np.stack([d @ e1, d @ e2, d @ n], -1)  # ray directions in the table frame
-    ol = np.array([-p0 @ e1, -p0 @ e2, -p0 @ n])
+    ol = np.broadcast_to(np.array([-p0 @ e1, -p0 @ e2, -p0 @ n]), dl.shape)
     depth = np.full((h, w), (p0 @ n) / (d @ n), dtype=np.float64)  # t of the table hit (z = t)
     hit_obj = np.zeros((h, w), bool)
-    for box in boxes:
-        lo = np.array([box[0], box[2], 0.0])
-        hi = np.array([box[1], box[3], box[4]])
-        with np.errstate(divide="ignore", invalid="ignore"):
-            t1 = (lo - ol) / dl
-            t2 = (hi - ol) / dl
-        tmin = np.nanmax(np.minimum(t1, t2), axis=-1)
-        tmax = np.nanmin(np.maximum(t1, t2), axis=-1)
-        hit = (tmax >= tmin) & (tmin > 0) & (tmin < depth)
-        depth[hit] = tmin[hit]
+    for prim in prims:
+        tp = _hit(ol, dl, prim)
+        hit = tp < depth
+        depth[hit] = tp[hit]
         hit_obj |= hit
     rng = np.random.default_rng(seed)
     depth = (depth + rng.normal(0, noise_m, depth.shape)).astype(np.float32)
@@ -67,7 +106,7 @@ def hammer_frame(w: int = 1280, h: int = 800, tilt_deg: float = 25.0, noise_m: f
     rgb = np.full((h, w, 3), 180, np.uint8)
     rgb[hit_obj] = (120, 70, 30)
     obs = Observation(rgb=rgb, depth=depth, intrinsics=intr, in_points=[(int(uu[0]), int(vv[0]))],
-                      object_name="hammer", task="hand over")
+                      object_name=scene, task="hand over")
     n_mask = int(hit_obj.sum())
     op = ObjectPoints(points=pts, pixels=np.stack([uu, vv], 1).astype(np.int32), depth_confidence=1.0,
                       n_mask_pixels=n_mask, n_invalid=0, n_outliers=0,
@@ -95,7 +134,7 @@ def main() -> None:
                     help="which synthetic object (repeatable; default: all)")
     args = ap.parse_args()
     for scene in args.scene or sorted(SCENES):
-        obs, mask, op = hammer_frame(boxes=SCENES[scene])
+        obs, mask, op = scene_frame(scene)
         print(f"{scene}: frame {obs.width}x{obs.height}, mask {mask.area_px} px, {op.n_points} points")
         bench(obs, mask, op, args)
 
@@ -116,8 +155,10 @@ def bench(obs, mask, op, args) -> None:
             for k in ("mesh_s", "coacd_s", "projection_s"):
                 rows[k].append(stage.last_timings[k])
         med = {k: statistics.median(v) for k, v in rows.items()}
-        trials = ", ".join(f"{t.gamma:g}:{t.n_meaningful}/{t.n_parts}" for t in result.trials)
-        print(f"{src}: {result.n_parts} parts at gamma {result.gamma:g} (trials gamma:meaningful/all {trials})")
+        trials = ", ".join(f"{t.gamma:g}:{t.n_meaningful}/{t.n_parts}" if t.gamma is not None else t.note
+                           for t in result.trials)
+        gamma = "no CoACD run" if result.gamma is None else f"gamma {result.gamma:g}"
+        print(f"{src}: {result.n_parts} parts at {gamma} (trials gamma:meaningful/all {trials})")
         print(f"    median over {args.runs} runs: mesh {med['mesh_s']:.3f} s, CoACD {med['coacd_s']:.3f} s, "
               f"projection {med['projection_s']:.3f} s, total {med['total_s']:.3f} s; "
               f"official {OFFICIAL_S[src]:.0f} s -> {OFFICIAL_S[src] / med['total_s']:.0f}x faster")
@@ -128,7 +169,7 @@ def bench(obs, mask, op, args) -> None:
             t0 = time.perf_counter()
             ref = registry("decomposer").build(ref_node, ctx, slot=f"decomposer_{src}").run(**kw)
             dt = time.perf_counter() - t0
-            print(f"    CoACD library defaults: {ref.n_parts} parts at gamma {ref.gamma:g} in {dt:.3f} s; "
+            print(f"    CoACD library defaults: {ref.n_parts} parts at gamma {ref.gamma} in {dt:.3f} s; "
                   f"best IoU of each part with a reference part: {_match(result.parts, ref.parts)}")
 
 

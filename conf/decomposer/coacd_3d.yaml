@@ -1,4 +1,4 @@
-# 3D convex decomposition (C3D): object points as a voxel-column mesh on the support plane, split by CoACD.
+# 3D convex decomposition (C3D): the object's solid on the support plane from one view (top-down or oblique), split by CoACD.
 # Parameters and their defaults: plugins/decomposer/coacd_3d.py (Coacd3D.Params).
 defaults:
   - /schema/decomposer/coacd_3d@_here_

@@ -22,18 +22,22 @@ class ConvexPart(BaseModel):
 
 
 class ThresholdTrial(BaseModel):
-    """One CoACD run of the threshold search."""
+    """One step of the threshold search: a CoACD run at ``gamma``, or (``gamma`` None) a
+    decision made without CoACD, such as the 3D convexity gate; ``note`` says what happened."""
 
-    gamma: float
-    n_parts: int  # all parts CoACD returned
+    gamma: float | None
+    n_parts: int  # all parts CoACD returned (the parts the step produced without CoACD)
     n_meaningful: int  # parts at least `min_part_fraction` of the object's area
+    note: str = ""
 
 
 class Decomposition(Artifact):
     """The result of one decomposer (2D or 3D) after its threshold search.
 
     ``available`` is False when this branch could not run (e.g. no valid depth for 3D);
-    ``reason`` then says why, and the selector decides what to do with that.
+    ``reason`` then says why, and the selector decides what to do with that. ``gamma`` is
+    the threshold the parts came from; None when no CoACD run made them (the 3D convexity
+    gate: ``trials`` and ``reason`` say so).
     """
 
     source: Literal["2d", "3d"]

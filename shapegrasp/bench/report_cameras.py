@@ -3,7 +3,7 @@
 For each split run with both cameras (``--camera top-down`` and ``--camera oblique`` into one
 output folder), one table over the items both cameras ran: the pipeline, the object name
 withheld (when run) and the task-blind baselines, each with Part Selection, strict and
-lenient Lift Success per camera; then time per frame, the heuristic's 2D/3D choice and the
+lenient Lift Success per camera; then time per frame, the selector's 2D/3D choice and the
 views the oblique camera had (``metrics["cameras"]``, see ``summary.camera_comparison``).
 """
 from __future__ import annotations
@@ -65,7 +65,7 @@ def camera_section(metrics: dict[str, Any]) -> list[str]:
         errs = _pair(main, "n_errors")
         parts = _pair(main, "n_parts_mean")
         out += ["", ("Time per frame (median over the items of the summed stage times, scene render to lift, s): "
-                     f"top-down {td[0]}, oblique {td[1]}. The heuristic chose the 3D decomposition for {ob[0]} "
+                     f"top-down {td[0]}, oblique {td[1]}. The selector chose the 3D decomposition for {ob[0]} "
                      f"(top-down) and {ob[1]} (oblique) of the items (2D for the rest); mean parts {parts[0]} / "
                      f"{parts[1]}; failed items {errs[0]} / {errs[1]}.")]
         view = entry.get("views") or {}

@@ -1,66 +1,146 @@
-"""C3D: the object's points as a closed mesh on the support plane, split by CoACD down the
-threshold schedule, each part given the image region where the camera sees it.
+"""C3D: the object's solid on the support plane from one view, split into convex parts, each
+part given the image region where the camera sees it. Holds for views from straight down
+to about 30 degrees above the table.
 
-The parameters ``p`` are the ``coacd_3d`` decomposer plugin's ``Params`` (a
-:class:`~shapegrasp.decomposition.settings.CoacdSearchParams` with the meshing and
-part-outline parameters).
+1. Depth completion inside the mask from the farther surface (:mod:`.depth_completion`).
+2. A voxel lattice on the support plane along the footprint's axes (:mod:`.support_lattice`).
+3. The solid: high-quantile column tops, basins filled inside the silhouette cone,
+   voxels outside the cone trimmed (:mod:`.column_solid`), made well-composed and meshed
+   as a closed 2-manifold (:mod:`.voxel_mesh`).
+4. The convexity gate (:mod:`.voxel_convexity`): a solid convex enough is one part, and
+   CoACD does not run. Otherwise CoACD down the threshold schedule.
+5. Parts are support-plane column sets, greedily merged while their union stays convex
+   (:mod:`.column_parts`); each pixel goes to the part of the column its point stands in
+   (``part_outline``), polygons clipped to the mask (:mod:`.visible_parts`).
+
+The parameters ``p`` are the ``coacd_3d`` decomposer plugin's ``Params``.
 """
 from __future__ import annotations
 
+import math
 import time
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+from scipy.spatial import ConvexHull
 
 from ..artifacts import CameraIntrinsics, Decomposition
 from .cached_coacd import CachedCoacd
-from .height_field import height_field_mesh
+from .column_parts import group_vertices, label_columns, merge_groups, point_groups, regroup
+from .column_solid import SolidStats, build_solid
+from .depth_completion import completed_points
 from .mask_polygon import mask_to_polygon
 from .part_polygons import Candidate, image_polygon
+from .support_lattice import SupportFrame, build_lattice
 from .threshold_search import search_threshold
-from .visible_parts import subsample_grid, visible_polygons
+from .visible_parts import labelled_polygons, subsample_grid, visible_polygons
+from .voxel_convexity import VoxelJudge
+from .voxel_mesh import boundary_mesh, make_well_composed
+
+
+@dataclass
+class VoxelSolid:
+    """The 3D branch's solid: lattice frame, occupancy, its closed boundary mesh (lattice
+    units), and the (completed) points it was built from."""
+
+    frame: SupportFrame
+    occ: np.ndarray  # (nx, ny, nz) bool, well-composed
+    vertices: np.ndarray
+    faces: np.ndarray
+    points: np.ndarray  # (N, 3) camera frame: measured + completed
+    pixels: np.ndarray  # (N, 2) int64 (u, v)
+    stats: SolidStats
+
+
+def voxel_solid(mask: np.ndarray, points: np.ndarray, pixels: np.ndarray, plane: list[float] | None,
+                intrinsics: CameraIntrinsics, p: Any) -> VoxelSolid | str:
+    """Steps 1-3 of the module docstring; a string says why no solid could be built."""
+    fx, fy, cx, cy = intrinsics.fx, intrinsics.fy, intrinsics.cx, intrinsics.cy
+    pixels = np.asarray(pixels).astype(np.int64)
+    if p.depth_completion == "far":
+        points, pixels, _ = completed_points(points, pixels, mask, fx, fy, cx, cy)
+        if len(points) < p.min_points:
+            return f"only {len(points)} of the valid 3D points lie inside the mask (need {p.min_points})"
+    frame, heights = build_lattice(points, plane, axes=p.lattice_axes, rect_fill=p.rect_fill,
+                                   grid_cells=p.grid_cells, voxel_m=p.voxel_size_m, min_voxel_m=p.min_voxel_m,
+                                   max_cells=p.max_grid_cells)
+    occ, stats = build_solid(frame, points, heights, mask, fx, fy, cx, cy, top_quantile=p.top_quantile,
+                             basins=p.fill_basins, silhouette_trim=p.silhouette_trim)
+    occ = make_well_composed(occ)
+    verts, faces = boundary_mesh(occ)
+    if not len(faces):
+        return "the object's points give no solid above the support plane"
+    return VoxelSolid(frame, occ, verts, faces, points, pixels, stats)
+
+
+def _unavailable(why: str) -> tuple[Decomposition, dict[str, float]]:
+    return Decomposition(source="3d", available=False, reason=why), {}
 
 
 def decompose_points(mask: np.ndarray, points: np.ndarray, pixels: np.ndarray, plane: list[float] | None,
                      intrinsics: CameraIntrinsics, p: Any, cache_dir: Path | None
                      ) -> tuple[Decomposition, dict[str, float]]:
-    """Grid the valid object points over the support plane (the camera axis when there is
-    none), close the top surface down to the plane as a watertight voxel-column mesh, run
-    CoACD down the threshold schedule and give each part the image region where the camera
-    sees it (``p.part_outline``), clipped to the mask; ``vertices_m`` keeps its 3D hull.
-    Too few points gives ``available=False`` with the reason instead of an error."""
+    """Mask + valid object points -> the 3D decomposition and seconds per step (module
+    docstring). Too few points gives ``available=False`` with the reason instead of an error."""
     if len(points) < p.min_points:
-        what = "no valid depth on the object" if len(points) == 0 else \
-            f"only {len(points)} valid 3D points on the object (need {p.min_points})"
-        return Decomposition(source="3d", available=False, reason=what), {}
+        return _unavailable("no valid depth on the object" if len(points) == 0 else
+                            f"only {len(points)} valid 3D points on the object (need {p.min_points})")
     t0 = time.perf_counter()
     shape = mask_to_polygon(mask, p.simplify_px, p.min_hole_fraction)  # the outline parts are clipped to
-    hf = height_field_mesh(points, plane, p.voxel_size_m, p.grid_cells, p.max_grid_cells)
-    unit = float(np.max(hf.vertices.max(axis=0) - hf.vertices.min(axis=0)))
+    solid = voxel_solid(mask, points, pixels, plane, intrinsics, p)
+    if isinstance(solid, str):
+        return _unavailable(solid)
+    frame, occ, verts, faces, points, pixels = (solid.frame, solid.occ, solid.vertices, solid.faces,
+                                                solid.points, solid.pixels)
+    unit = float(np.max(verts.max(axis=0) - verts.min(axis=0)))
+    judge = VoxelJudge(occ, unit)
+    convex, fill, depth = judge.convex_enough(verts, p.convex_fill, p.convex_depth)
     t1 = time.perf_counter()
-    coacd_fn = CachedCoacd(hf.vertices / unit, hf.faces, p.coacd_options(), cache_dir)
+    coacd_fn = CachedCoacd(verts / unit, faces, p.coacd_options(), cache_dir)
     timing = {"mesh_s": t1 - t0, "coacd_s": 0.0, "projection_s": 0.0}
     sub, stride = subsample_grid(pixels, p.max_assign_points)
     sub_pts, sub_pix = points[sub], pixels[sub]
+    min_cells = max(2, math.ceil(p.min_group_fraction * int(occ.any(axis=2).sum())))
+
+    def parts_of(hulls: list[np.ndarray]) -> tuple[list[Candidate], int, int]:
+        """CoACD hulls (lattice units) -> column groups -> merged -> image parts."""
+        ta = time.perf_counter()
+        groups = regroup(label_columns(occ, hulls), min_cells)
+        n_merged = 0
+        if p.merge_parts:
+            groups, n_merged = merge_groups(occ, groups, judge, p.convex_fill, p.convex_depth)
+        n_groups = int(groups.max()) + 1
+        hulls_m = [frame.to_camera(group_vertices(occ, groups == g)) for g in range(n_groups)]
+        if p.part_outline == "columns":
+            polys = labelled_polygons(point_groups(frame, groups, sub_pts), n_groups, sub_pix, shape, stride)
+        elif p.part_outline == "visible":
+            polys = visible_polygons(hulls_m, sub_pts, sub_pix, shape, stride)
+        else:
+            polys = [image_polygon(intrinsics.project(c[c[:, 2] > 1e-6]), shape) for c in hulls_m]
+        timing["projection_s"] += time.perf_counter() - ta
+        return [Candidate(poly, cam) for poly, cam in zip(polys, hulls_m) if poly is not None], n_groups, n_merged
 
     def decompose(gamma: float):
         ta = time.perf_counter()
         hulls, hit = coacd_fn(gamma)
-        tb = time.perf_counter()
-        cams = [hf.to_camera(hull * unit) for hull in hulls]
-        if p.part_outline == "visible":
-            polys = visible_polygons(cams, sub_pts, sub_pix, shape, stride)
-        else:
-            polys = [image_polygon(intrinsics.project(c[c[:, 2] > 1e-6]), shape) for c in cams]
-        cands = [Candidate(poly, cam) for poly, cam in zip(polys, cams) if poly is not None]
-        timing["coacd_s"] += tb - ta
-        timing["projection_s"] += time.perf_counter() - tb
-        return cands, len(hulls), hit
+        timing["coacd_s"] += time.perf_counter() - ta
+        cands, n_groups, n_merged = parts_of([h * unit for h in hulls])
+        merged = f" after {n_merged} merge{'s' * (n_merged != 1)}" if n_merged else ""
+        return cands, len(hulls), hit, f"{len(hulls)} CoACD parts -> {n_groups} column groups{merged}"
 
-    out = search_threshold(decompose, object_area=shape.area, shape=shape, **p.search_kwargs())
-    reason = out.reason
-    if hf.notes:
-        reason += "; " + "; ".join(hf.notes)
+    def gate():
+        if not (p.convexity_gate and convex):
+            return None
+        cands, _, _ = parts_of([verts[ConvexHull(verts).vertices]])
+        return cands, (f"convexity gate: the solid fills {fill:.0%} of its hull, deepest gap {depth:.3f} of its "
+                       f"extent (convex_fill={p.convex_fill:g}, convex_depth={p.convex_depth:g})")
+
+    out = search_threshold(decompose, object_area=shape.area, shape=shape, gate=gate, **p.search_kwargs())
+    words = f"solid of {int(occ.sum())} voxels of {frame.voxel * 1000:.1f} mm ({solid.stats.basin_voxels} basin-filled)"
+    if out.gamma is not None:
+        words += f", {fill:.0%} of its hull, deepest gap {depth:.3f} of its extent"
+    notes = [words] + frame.notes
     return Decomposition(source="3d", parts=out.parts, gamma=out.gamma, trials=out.trials,
-                         reason=reason, cached=out.cached), timing
+                         reason=out.reason + "; " + "; ".join(notes), cached=out.cached), timing

@@ -1,5 +1,6 @@
-"""Which image pixels each 3D part covers: every object point goes to the part hull it
-lies in (or is nearest to), and a part's image polygon is the hull of its points' pixels.
+"""Which image pixels each 3D part covers: every object point goes to a part (the part
+hull it lies in or is nearest to, or the part of the support-plane column it stands in),
+and a part's image polygon is the hull of its points' pixels.
 
 Projecting whole hulls would give a part that lies under another (CoACD may cut a step
 horizontally: a base slab plus a block on it) the footprint of both; assigning the
@@ -64,11 +65,16 @@ def main_region(pixels: np.ndarray, stride: int) -> np.ndarray:
 
 def visible_polygons(hulls: list[np.ndarray], points: np.ndarray, pixels: np.ndarray, shape,
                      stride: int = 1) -> list[Polygon | None]:
-    """Per hull: the convex hull of the main region of the pixels assigned to it, grown by
-    stride/2 (the subsampling), clipped to ``shape``; None when no point sees the part."""
-    labels = assign_points(points, hulls)
+    """Per hull: the region of the pixels whose points lie in it (see ``labelled_polygons``)."""
+    return labelled_polygons(assign_points(points, hulls), len(hulls), pixels, shape, stride)
+
+
+def labelled_polygons(labels: np.ndarray, n_parts: int, pixels: np.ndarray, shape,
+                      stride: int = 1) -> list[Polygon | None]:
+    """Per part 0..n_parts-1: the convex hull of the main region of the pixels labelled with
+    it, grown by stride/2 (the subsampling), clipped to ``shape``; None when no pixel is."""
     out: list[Polygon | None] = []
-    for k in range(len(hulls)):
+    for k in range(n_parts):
         mine = pixels[labels == k]
         if len(mine) >= 3:
             mine = main_region(mine, stride)

@@ -1,4 +1,4 @@
-"""The meshes handed to CoACD: the 2D slab and the 3D voxel-column height field."""
+"""The meshes handed to CoACD: the 2D slab and the 3D voxel solid."""
 from __future__ import annotations
 
 import cv2
@@ -8,7 +8,8 @@ import trimesh
 from shapely.geometry import Polygon
 
 import support.decomp_scenes as scenes
-from shapegrasp.decomposition.height_field import column_mesh, height_field_mesh
+from shapegrasp.decomposition.point_decomposition import voxel_solid
+from shapegrasp.decomposition.voxel_mesh import boundary_mesh, make_well_composed
 from shapegrasp.decomposition.mask_polygon import mask_to_polygon
 from shapegrasp.decomposition.slab_mesh import slab_mesh
 from shapegrasp.errors import InputError
@@ -56,37 +57,47 @@ def test_empty_mask_is_an_input_error():
         mask_to_polygon(np.zeros((40, 40), bool))
 
 
-@pytest.mark.parametrize("hm", [scenes.t_shape(), scenes.step(), scenes.rectangle()], ids=["t", "step", "rect"])
-def test_height_field_is_watertight_and_stands_on_the_plane(hm):
-    _, _, op = scenes.frame(hm, noise_m=0.001)
-    hf = height_field_mesh(op.points, op.support_plane, grid_cells=40)
-    mesh = _mesh(hf.vertices, hf.faces)
-    assert mesh.is_watertight and mesh.is_winding_consistent and mesh.volume > 0
-    cam = hf.to_camera(hf.vertices)
-    assert cam[:, 2].max() == pytest.approx(scenes.TABLE_Z, abs=1e-6)  # bottom on the table
-    top = cam[:, 2].min()
-    assert scenes.TABLE_Z - top == pytest.approx(hm.max(), abs=hf.voxel)
-    assert len(hf.faces) < 20000  # voxel columns, not a mesh per point
+def _solid(make_stage, obs, mask, op, plane="given", **params):
+    p = make_stage("coacd_3d", **params).params
+    points, pixels = op.valid()
+    return voxel_solid(mask.mask, points, pixels, op.support_plane if plane == "given" else plane,
+                       obs.intrinsics, p)
 
 
-def test_column_mesh_removes_diagonal_contacts():
-    # columns touching only along a vertical edge would share it among four faces
-    levels = np.array([[2, 0, 0], [0, 3, 1], [0, 1, 4]])
-    fixed, v, f = column_mesh(levels)
+def _closed_manifold(v, f, volume):
     mesh = _mesh(v, f)
+    _, counts = np.unique(np.sort(mesh.edges, axis=1), axis=0, return_counts=True)
+    assert set(counts.tolist()) == {2}  # every edge shared by exactly two faces
     assert mesh.is_watertight and mesh.is_winding_consistent
-    assert (fixed >= levels).all() and (fixed != levels).any()
-    assert mesh.volume == pytest.approx(fixed.sum())
-    for i in range(2):
-        for j in range(2):
-            a, b, c, d = fixed[i, j], fixed[i + 1, j + 1], fixed[i + 1, j], fixed[i, j + 1]
-            assert not (min(a, b) > max(c, d) or min(c, d) > max(a, b))
+    assert mesh.volume == pytest.approx(volume)
+    return mesh
 
 
-def test_height_field_without_support_plane_uses_the_camera_axis():
-    _, _, op = scenes.frame(scenes.step(), noise_m=0.0)
-    hf = height_field_mesh(op.points, None, grid_cells=30)
-    mesh = _mesh(hf.vertices, hf.faces)
-    assert mesh.is_watertight
-    assert any("camera axis" in n for n in hf.notes)
-    assert len(np.unique(hf.levels[hf.levels > 0])) >= 2  # both levels survive
+@pytest.mark.parametrize("hm", [scenes.t_shape(), scenes.step(), scenes.rectangle()], ids=["t", "step", "rect"])
+def test_3d_solid_is_a_closed_manifold_standing_on_the_plane(make_stage, hm):
+    obs, mask, op = scenes.frame(hm, noise_m=0.001)
+    solid = _solid(make_stage, obs, mask, op)
+    _closed_manifold(solid.vertices, solid.faces, solid.occ.sum())
+    cam = solid.frame.to_camera(solid.vertices)
+    assert cam[:, 2].max() == pytest.approx(scenes.TABLE_Z, abs=1e-6)  # bottom on the table
+    assert scenes.TABLE_Z - cam[:, 2].min() == pytest.approx(hm.max(), abs=solid.frame.voxel)
+    assert len(solid.faces) < 20000  # voxel columns, not a mesh per point
+
+
+def test_well_composed_voxel_sets_give_closed_manifolds():
+    rng = np.random.default_rng(0)
+    for _ in range(10):  # random sets are full of edge- and vertex-only contacts
+        raw = rng.random((7, 6, 5)) < 0.5
+        occ = make_well_composed(raw)
+        assert (occ >= raw).all()  # the set only grows
+        v, f = boundary_mesh(occ)
+        _closed_manifold(v, f, occ.sum())
+
+
+def test_3d_solid_without_support_plane_uses_the_camera_axis(make_stage):
+    obs, mask, op = scenes.frame(scenes.step(), noise_m=0.0)
+    solid = _solid(make_stage, obs, mask, op, plane=None)
+    assert any("camera axis" in n for n in solid.frame.notes)
+    _closed_manifold(solid.vertices, solid.faces, solid.occ.sum())
+    tops = solid.occ.any(axis=2) * (solid.occ.sum(axis=2))
+    assert len(np.unique(tops[tops > 0])) >= 2  # both levels survive

@@ -144,11 +144,22 @@ def test_3d_t_shape_covers_the_mask_and_keeps_hulls_in_metres(make_stage, outlin
         assert z.min() < scenes.TABLE_Z - 0.02
 
 
-def test_3d_rectangle_is_one_part_at_the_start_gamma(make_stage):
+def test_3d_rectangle_passes_the_convexity_gate_without_coacd(make_stage):
     obs, mask, op = scenes.frame(scenes.rectangle(), noise_m=0.001)
-    out = make_stage("coacd_3d", cache=False, gamma_floor=0.15).run(observation=obs, mask=mask, object_points=op)
-    assert [(t.gamma, t.n_parts) for t in out.trials] == [(0.2, 1), (0.175, 1), (0.15, 1)]
-    assert out.n_parts == 1
+    before = coacd_runner.calls
+    out = make_stage("coacd_3d", cache=False).run(observation=obs, mask=mask, object_points=op)
+    assert coacd_runner.calls == before
+    assert out.n_parts == 1 and out.gamma is None
+    assert [(t.gamma, t.n_parts, t.n_meaningful) for t in out.trials] == [(None, 1, 1)]
+    assert out.trials[0].note.startswith("convexity gate: the solid fills")
+    assert out.reason.startswith("convexity gate") and "no CoACD run" in out.reason
+
+
+def test_3d_rectangle_without_the_gate_runs_the_coarse_schedule_to_its_floor(make_stage):
+    obs, mask, op = scenes.frame(scenes.rectangle(), noise_m=0.001)
+    out = make_stage("coacd_3d", cache=False, convexity_gate=False).run(observation=obs, mask=mask, object_points=op)
+    assert [(t.gamma, t.n_meaningful) for t in out.trials] == [(0.2, 1), (0.15, 1), (0.1, 1), (0.05, 1)]
+    assert out.n_parts == 1 and out.gamma == 0.05 and "floor 0.05" in out.reason
 
 
 @pytest.mark.parametrize("n_points", [0, 10])
