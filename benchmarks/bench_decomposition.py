@@ -23,6 +23,7 @@ import numpy as np
 from shapegrasp.artifacts import CameraIntrinsics, ObjectMask, ObjectPoints, Observation
 from shapegrasp.plugin import PluginContext
 from shapegrasp.registry import registry
+from shapegrasp.shapes.ray_solids import box_interval, cylinder_interval
 
 OFFICIAL_S = {"2d": 22.0, "3d": 89.0}
 
@@ -40,26 +41,8 @@ SCENES = {"hammer": (HAMMER, 25.0), "screwdriver": (SCREWDRIVER, 25.0), "block":
           "block_oblique": (BLOCK, 55.0), "mug": (MUG, 25.0), "mug_oblique": (MUG, 45.0)}
 
 
-def _slab(o, d, lo, hi):
-    """Entry/exit ray parameters of the axis-aligned box [lo, hi] (rays o + t d, (..., 3))."""
-    with np.errstate(divide="ignore", invalid="ignore"):
-        t1, t2 = (lo - o) / d, (hi - o) / d
-    return np.nanmax(np.minimum(t1, t2), axis=-1), np.nanmin(np.maximum(t1, t2), axis=-1)
 
 
-def _cylinder(o, d, cx, cy, r, z0, z1):
-    """Entry/exit of the vertical cylinder of radius r about (cx, cy), z0 <= z <= z1."""
-    px, py = o[..., 0] - cx, o[..., 1] - cy
-    a = d[..., 0] ** 2 + d[..., 1] ** 2
-    b = px * d[..., 0] + py * d[..., 1]
-    disc = b * b - a * (px * px + py * py - r * r)
-    root = np.sqrt(np.maximum(disc, 0.0))
-    with np.errstate(divide="ignore", invalid="ignore"):
-        ta, tb = (-b - root) / a, (-b + root) / a
-        za, zb = (z0 - o[..., 2]) / d[..., 2], (z1 - o[..., 2]) / d[..., 2]
-    t0 = np.maximum(ta, np.minimum(za, zb))
-    t1 = np.minimum(tb, np.maximum(za, zb))
-    return np.where(disc > 0, t0, np.inf), np.where(disc > 0, t1, -np.inf)
 
 
 def _hit(o, d, prim):
@@ -67,11 +50,11 @@ def _hit(o, d, prim):
     if prim[0] == "box":
         x0, x1, y0, y1, top = prim[1:6]
         bottom = prim[6] if len(prim) > 6 else 0.0
-        t0, t1 = _slab(o, d, np.array([x0, y0, bottom]), np.array([x1, y1, top]))
+        t0, t1 = box_interval(o, d, np.array([x0, y0, bottom]), np.array([x1, y1, top]))
         return np.where((t1 >= t0) & (t0 > 0), t0, np.inf)
     _, cx, cy, r, wall, hh, floor = prim
-    a0, a1 = _cylinder(o, d, cx, cy, r, 0.0, hh)
-    b0, b1 = _cylinder(o, d, cx, cy, r - wall, floor, hh + 1.0)  # the cavity, open at the top
+    a0, a1 = cylinder_interval(o, d, cx, cy, r, 0.0, hh)
+    b0, b1 = cylinder_interval(o, d, cx, cy, r - wall, floor, hh + 1.0)  # the cavity, open at the top
     outer = (a1 >= a0) & (a0 > 0)
     in_cavity = (b1 >= b0) & (a0 >= b0) & (a0 <= b1)
     t = np.where(in_cavity, np.where(b1 < a1, b1, np.inf), a0)

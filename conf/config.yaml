@@ -5,7 +5,7 @@ defaults:
   - scene: sample
   - segmenter: depth_plane
   - pointcloud: masked_depth
-  - decomp: heuristic        # heuristic | 2d | 3d: which decomposers run and how C* is chosen
+  - decomp: both             # both (the paper's rule + layout evidence) | heuristic (the paper's rule) | 2d | 3d
   - graph: shape_graph
   - reasoner: four_stage
   - llm: offline             # offline | gpt4 | starling | litellm (any litellm model string)

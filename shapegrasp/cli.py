@@ -122,6 +122,31 @@ def unknown_group_option(args: list[str], conf_dirs: list[Path]) -> str | None:
     return None
 
 
+_VALUE_FLAGS = {"--cfg", "-c", "--package", "-p", "--config-path", "-cp", "--config-name", "-cn",
+                "--config-dir", "-cd", "--info", "-i", "--experimental-rerun"}
+
+
+def override_syntax_error(args: list[str]) -> str | None:
+    """A one-line message for the first argument Hydra's override grammar cannot read (``none``,
+    ``task=[``), or None; flags and their values are Hydra's."""
+    from hydra.core.override_parser.overrides_parser import OverridesParser
+    from hydra.errors import OverrideParseException
+
+    parser, skip = OverridesParser.create(), False
+    for arg in args:
+        if skip or arg.startswith("-"):
+            skip = arg in _VALUE_FLAGS and not skip
+            continue
+        try:
+            parser.parse_overrides([arg])
+        except OverrideParseException as exc:
+            why = next((ln.strip() for ln in str(exc).splitlines()[1:]
+                        if ln.strip() and not ln.strip().startswith("See ")), "")
+            return (f"cannot read the argument {arg!r} as key=value{f' ({why})' if why else ''}; "
+                    "see https://hydra.cc/docs/advanced/override_grammar/basic/")
+    return None
+
+
 def _search_dirs(args: list[str]) -> list[Path]:
     dirs = [CONF_DIR]
     for arg in args:
@@ -135,7 +160,8 @@ def _search_dirs(args: list[str]) -> list[Path]:
 
 def main() -> None:
     args = sys.argv[1:]
-    if (problem := unknown_group_option(args, _search_dirs(args))) is not None:
+    problem = override_syntax_error(args) or unknown_group_option(args, _search_dirs(args))
+    if problem is not None:
         print(f"error: {problem}", file=sys.stderr)
         sys.exit(EXIT_USER_ERROR)
     register_schemas()  # the option files' schemas (derived from the plugins' Params)

@@ -5,5 +5,5 @@ reasoner:
 variant:
   name: heuristic_no_obj
   table: table1
-  title: Heuristic, no object name
+  title: Object name withheld
   paper: {part_selection: 0.51}

@@ -76,6 +76,14 @@ class CentroidPCAPlanner(GraspPlanner):
             "the pads reach below the pinch point)"))
         pad_end_margin_cm: float = Field(0.5, ge=0, description=(
             "on a part longer than the pads' footprint, the footprint stays this far inside its ends"))
+        avoid_neighbours: bool = Field(True, description=(
+            "keep the fingers off other things on the table: depth outside the object's mask that stands "
+            "above the plane where a finger would come down or close makes that closing direction "
+            "infeasible (the hand fit then turns or slides, else the next node is tried)"))
+        neighbour_min_height_cm: float = Field(1.0, ge=0, description=(
+            "depth outside the mask at least this high above the support plane counts as a neighbour"))
+        neighbour_margin_px: int = Field(4, ge=0, description=(
+            "pixels around the object's mask left out of the neighbours (stereo depth smears at edges)"))
         use_all_pixels: bool = Field(True, description=(
             "take the in-plane geometry from all the part's pixels (those without depth placed on the "
             "support plane at the nearest measured height), not only those with valid depth"))

@@ -20,7 +20,9 @@ class EvidenceSelector(HeuristicSelector):
     (``los_*``); a layout with ``count_gap`` more parts than the other while they agree
     poorly (``min_agreement``) counts one more. C2D is taken instead when 3D has more
     suspects than 2D, i.e. when the 3D layout looks like a viewing artefact the mask's
-    outline does not show. The reason gives the evidence; ``candidates`` holds it in full."""
+    outline does not show; and (``distrust_unsplit_3d``) when 3D is one part only because its
+    search found no split while 2D has several. The reason gives the evidence; ``candidates``
+    holds it in full."""
 
     class Params(HeuristicSelector.Params):
         match_iou: float = Field(0.5, gt=0, le=1, description=(
@@ -40,6 +42,10 @@ class EvidenceSelector(HeuristicSelector):
             "a layout with at least this many more parts than the other is over-split when they agree poorly"))
         min_agreement: float = Field(0.5, ge=0, le=1, description=(
             "layouts agree poorly below this area-weighted mean of every part's best IoU with the other layout"))
+        distrust_unsplit_3d: bool = Field(True, description=(
+            "take 2D when 3D is one part only because its gamma search found no split (CoACD ran: the solid "
+            "was not convex enough for the convexity gate) while 2D has several parts: a thin part the "
+            "voxel solid could not resolve (a shaft, a slim handle) rather than a whole object"))
 
     def run(self, parts_2d: Decomposition | None, parts_3d: Decomposition | None,
             object_points: ObjectPoints) -> SelectedDecomposition:
@@ -48,6 +54,13 @@ class EvidenceSelector(HeuristicSelector):
             why = "" if paper.source == "2d" else "; no 2D layout to compare with"
             return paper.model_copy(update={"reason": f"{paper.reason} (the paper's rule){why}"})
         p = self.params
+        if (p.distrust_unsplit_3d and parts_3d is not None and parts_3d.n_parts == 1 and parts_3d.gamma is not None
+                and parts_2d.n_parts >= 2):
+            return SelectedDecomposition(source="2d", parts=list(parts_2d.parts), gamma=parts_2d.gamma,
+                                         reason=f"2D: the paper's rule allows 3D ({paper.reason[4:]}) but 3D kept "
+                                                f"the object whole because no gamma down to {parts_3d.gamma:g} split "
+                                                f"its solid (not convex enough to be one part), while 2D has "
+                                                f"{parts_2d.n_parts} parts", candidates=paper.candidates)
         ev = compare_layouts(parts_2d.parts, parts_3d.parts, object_points.support_plane, EvidenceSettings(
             match_iou=p.match_iou, sliver_aspect=p.sliver_aspect, los_elongation=p.los_elongation,
             los_angle_deg=p.los_angle_deg, min_view_tilt_deg=p.min_view_tilt_deg, count_gap=p.count_gap,

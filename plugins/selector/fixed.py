@@ -30,6 +30,6 @@ class FixedSelector(DecompositionSelector):
                              f"use decomp={src} (which configures it) or selector.source={other}")
         if not chosen.available:
             raise StageError(f"decomp={src} was forced but the {src.upper()} decomposition is unavailable: "
-                             f"{chosen.reason}; use decomp={other} or decomp=heuristic")
+                             f"{chosen.reason}; use decomp={other} or decomp=both")
         return SelectedDecomposition(source=src, parts=list(chosen.parts), gamma=chosen.gamma,
                                      reason=f"forced by selector.source={src}", candidates=candidates)

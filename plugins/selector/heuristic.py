@@ -42,7 +42,7 @@ class HeuristicSelector(DecompositionSelector):
             if parts_2d is None or not parts_2d.available:
                 why = "no 2D decomposer ran" if parts_2d is None else f"2D unavailable: {parts_2d.reason}"
                 raise StageError(f"the heuristic rejects 3D ({'; '.join(against)}) but {why}; "
-                                 f"run both decomposers (decomp=heuristic) or force one (decomp=2d / decomp=3d)")
+                                 f"run both decomposers (decomp=both or decomp=heuristic) or force one (decomp=2d / decomp=3d)")
             chosen = parts_2d
             reason = "2D: " + "; ".join(against)
         return SelectedDecomposition(source=chosen.source, parts=list(chosen.parts), gamma=chosen.gamma,

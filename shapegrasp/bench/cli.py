@@ -18,7 +18,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from shapegrasp.errors import ShapeGraspError
+from shapegrasp.errors import InputError, ShapeGraspError
 
 from .items import CAMERAS, PHRASINGS, SPLITS
 from .suites import SUITES
@@ -104,6 +104,21 @@ def bench_settings(args: argparse.Namespace):
                          phrasings=phrasings)
 
 
+def check_overrides(items: list, settings, variants: list) -> None:
+    """Fail in one line, before any item runs, on an override the pipeline's config cannot take
+    (a typo, an unknown key or option): the first item's config is composed for every variant,
+    as each item's will be (the composed bases are kept for the run)."""
+    from shapegrasp.cli import override_syntax_error
+
+    from .items import compose_item
+
+    problem = override_syntax_error(list(settings.overrides))
+    if problem:
+        raise InputError(problem)
+    for variant in variants if items else ():
+        compose_item(items[0].task, settings, variant)
+
+
 def _run(args: argparse.Namespace) -> int:
     from .items import select_items
     from .protocol import default_log_path, record_test_run
@@ -116,9 +131,11 @@ def _run(args: argparse.Namespace) -> int:
     suite = args.suite or ("main" if args.split == "paper" else "headline")
     variants = suite_variants(suite, backends)
     settings = bench_settings(args)
-    n_items = len(select_items(args.tasks, args.first, args.split, phrasings=settings.phrasings,
-                               camera=args.camera))
+    items = select_items(args.tasks, args.first, args.split, phrasings=settings.phrasings, camera=args.camera)
+    n_items = len(items)
     test_log = args.test_log or default_log_path(args.out)
+    if not args.report_only:
+        check_overrides(items, settings, variants)
     if args.report_only:
         log, unavailable = ResultsLog(args.out / "results.jsonl"), {}
     else:

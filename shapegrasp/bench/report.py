@@ -138,7 +138,7 @@ def render_report(metrics: dict[str, Any]) -> str:
     out += ["## Table I analogue: decomposition variants (Part Selection)", "",
             "| Variant | Ours | Paper (GPT-4) |", "|---|---|---|",
             *_selection_rows(metrics, "table1", "--suite variants"),
-            f"| Heuristic (main run) | {main_sel} | {_f(PAPER['main']['part_selection'])} |", ""]
+            f"| This configuration (main run) | {main_sel} | - |", ""]
     out += ["## Table III analogue: reasoning ablations (Part Selection)", "",
             "| Reasoning stages | Ours | Paper (GPT-4) |", "|---|---|---|",
             *_selection_rows(metrics, "table3", "--suite ablation"),

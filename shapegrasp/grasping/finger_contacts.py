@@ -41,6 +41,10 @@ class Samples:
     areas: np.ndarray  # (N,)
     cell: float  # typical sample spacing, m
     node: np.ndarray | None = None  # (N,) int
+    # other things standing on the table near the object (neighbours, not in its mask): in-plane
+    # coordinates (M, 2) and heights (M,); the fingers must not come down or close on them
+    neighbour_coords: np.ndarray | None = None
+    neighbour_heights: np.ndarray | None = None
 
 
 @dataclass(frozen=True)
@@ -117,6 +121,10 @@ def span_along(centre: np.ndarray, closing: np.ndarray, part: np.ndarray, sample
             why = why or r
             continue
         c, lo, hi = r
+        blocked = _neighbour_in_the_way(samples, centre, closing, axis, c, lo, hi, hand, top, thumb_positive)
+        if blocked:
+            why = why or blocked
+            continue
         plus, minus = bands[thumb_positive], bands[not thumb_positive]
         foreign = (_share(other, plus & (u >= hi - 2 * tol) & (u <= hi + tol))
                    + _share(other, minus & (u <= lo + 2 * tol) & (u >= lo - tol)))
@@ -129,6 +137,27 @@ def span_along(centre: np.ndarray, closing: np.ndarray, part: np.ndarray, sample
     best = min(found, key=lambda x: (round(x.foreign, 1), x.span + (0.0 if x.thumb_positive else 1e-3)))
     return Span(best.offset, best.span, best.part_lo, best.part_hi, best.thumb_positive, either_side=same,
                 foreign=best.foreign)
+
+
+def _neighbour_in_the_way(samples: Samples, centre: np.ndarray, closing: np.ndarray, axis: np.ndarray, c: float,
+                          lo: float, hi: float, hand: Hand, top: float, thumb_positive: bool,
+                          min_samples: int = 3) -> str:
+    """Why a neighbouring object stops the hand holding [lo, hi] (centred at ``c`` along
+    ``closing``), or "": its material higher than the open fingertips come down, in a pad's band,
+    between where the pads land (out to the far edge of their landing zone) and the held span."""
+    if samples.neighbour_coords is None or len(samples.neighbour_coords) == 0:
+        return ""
+    rel = samples.neighbour_coords - centre
+    u, v = rel @ closing, rel @ axis
+    high = samples.neighbour_heights >= max(top - hand.reach, 0.002)
+    out = hand.max_opening / 2.0 + hand.finger_thickness + hand.clearance
+    plus = _side_band(v, hand, thumb_positive) & (u > hi) & (u <= c + out)
+    minus = _side_band(v, hand, not thumb_positive) & (u < lo) & (u >= c - out)
+    hit = high & (plus | minus)
+    if int(hit.sum()) < min_samples:
+        return ""
+    return (f"a neighbouring object ({samples.neighbour_heights[hit].max() * 100:.1f} cm high) stands where "
+            "the fingers come down")
 
 
 def _share(flags: np.ndarray, sel: np.ndarray) -> float:

@@ -31,10 +31,10 @@ def object_samples(observation: Observation, object_points: ObjectPoints, frame:
     for i, node in enumerate(graph.nodes):
         node_of[polygon_mask(node.polygon_px, h, w) & (node_of < 0)] = i
     pix = np.asarray(pix, dtype=np.int64)
+    region = node_of >= 0
+    if mask is not None and mask.mask.shape == region.shape:
+        region |= np.asarray(mask.mask, bool)
     if p.use_all_pixels:
-        region = node_of >= 0
-        if mask is not None and mask.mask.shape == region.shape:
-            region |= np.asarray(mask.mask, bool)
         extra = pixels_without_points(region, object_points, observation, mask)
         if len(extra):
             h_extra = nearest_measured(extra, pix, heights)
@@ -46,8 +46,48 @@ def object_samples(observation: Observation, object_points: ObjectPoints, frame:
     nodes = np.full(len(pix), -1, np.int32)
     nodes[inside] = node_of[pix[inside, 1], pix[inside, 0]]
     areas = pixel_footprints(pts, observation.intrinsics, frame.n)
-    return Samples(coords=frame.coords(pts), heights=heights, areas=areas,
-                   cell=float(np.sqrt(np.median(areas))), node=nodes)
+    coords = frame.coords(pts)
+    n_coords, n_heights = (neighbour_samples(observation, frame, region, coords, p) if p.avoid_neighbours
+                           else (None, None))
+    return Samples(coords=coords, heights=heights, areas=areas, cell=float(np.sqrt(np.median(areas))),
+                   node=nodes, neighbour_coords=n_coords, neighbour_heights=n_heights)
+
+
+def neighbour_samples(observation: Observation, frame: SupportFrame, region: np.ndarray, coords: np.ndarray,
+                      p: Any, max_samples: int = 20000) -> tuple[np.ndarray, np.ndarray]:
+    """In-plane coordinates (M, 2) and heights (M,) of what else stands on the table within reach of
+    the hand around the object: pixels with valid depth outside the object's region (grown by
+    ``p.neighbour_margin_px`` so the object's own edge pixels, where stereo depth smears, are not
+    counted) at least ``p.neighbour_min_height_cm`` above the support plane, in blobs wider than
+    a smear line (a morphological opening), within the object's in-plane box grown by 12 cm."""
+    import cv2
+
+    depth = np.asarray(observation.depth, dtype=np.float64)
+    with np.errstate(invalid="ignore"):
+        valid = np.isfinite(depth) & (depth > 0)
+        if observation.confidence is not None and observation.confidence_threshold is not None:
+            valid &= np.asarray(observation.confidence) >= observation.confidence_threshold
+    k = 2 * int(p.neighbour_margin_px) + 1
+    grown = cv2.dilate(region.astype(np.uint8), np.ones((k, k), np.uint8)) > 0
+    v, u = np.nonzero(valid & ~grown)
+    empty = (np.zeros((0, 2)), np.zeros(0))
+    if len(u) == 0:
+        return empty
+    pts = observation.intrinsics.deproject(u, v, depth[v, u])
+    hts = frame.heights(pts)
+    above = hts >= p.neighbour_min_height_cm / 100.0
+    blob = np.zeros(depth.shape, np.uint8)
+    blob[v[above], u[above]] = 1
+    blob = cv2.morphologyEx(blob, cv2.MORPH_OPEN, np.ones((3, 3), np.uint8)) > 0
+    keep = above & blob[v, u]
+    xy, hts = frame.coords(pts[keep]), hts[keep]
+    lo, hi = coords.min(axis=0) - 0.12, coords.max(axis=0) + 0.12
+    near = np.all((xy >= lo) & (xy <= hi), axis=1)
+    xy, hts = xy[near], hts[near]
+    if len(xy) > max_samples:
+        idx = np.linspace(0, len(xy) - 1, max_samples).astype(np.int64)
+        xy, hts = xy[idx], hts[idx]
+    return xy, hts
 
 
 def pixels_without_points(region: np.ndarray, object_points: ObjectPoints, observation: Observation,

@@ -75,6 +75,7 @@ def plan_top_down_grasp(observation: Observation, graph: ShapeGraph, reasoning: 
     order = reasoning.ranking if p.fallback_to_next else reasoning.ranking[:1]
     tried: list[dict] = []
     first_too_wide: _Candidate | None = None
+    first_reason = ""
     for node_id in order:
         node = graph.node(node_id)
         label = reasoning.labels.get(node_id) or node.label
@@ -88,7 +89,7 @@ def plan_top_down_grasp(observation: Observation, graph: ShapeGraph, reasoning: 
             continue
         if reason is not None:
             if first_too_wide is None:
-                first_too_wide = cand
+                first_too_wide, first_reason = cand, reason
             if p.fallback_to_next:
                 tried.append({"node_id": node_id, "label": label, "reason": reason,
                               "part_width_m": round(cand.part_width, 4)})
@@ -110,8 +111,8 @@ def plan_top_down_grasp(observation: Observation, graph: ShapeGraph, reasoning: 
     label = reasoning.labels.get(cand.node.id) or cand.node.label
     return _pose(cand, label, observation, margin, max_w, feasible=False,
                  tried=[t for t in tried if t["node_id"] != cand.node.id],
-                 notes=[f"not feasible: no ranked node fits the {robot.gripper_max_width_cm:.1f} cm "
-                        f"gripper; returning the best-ranked measurable node {cand.node.id}"])
+                 notes=[f"not feasible: no ranked node can be grasped by the {robot.gripper_max_width_cm:.1f} cm "
+                        f"gripper; returning the best-ranked measurable node {cand.node.id}, where {first_reason}"])
 
 
 def _alternatives(rest: list[str], graph: ShapeGraph, reasoning: PartReasoning, observation: Observation,

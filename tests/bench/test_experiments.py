@@ -10,6 +10,7 @@ from shapegrasp.bench.suites import experiments, suite_variants
 EQUIVALENT = {  # experiment -> the plain overrides it stands for
     "paper_2d_only": ["decomp=2d"],
     "paper_3d_only": ["decomp=3d"],
+    "paper_heuristic": ["decomp=heuristic"],
     "paper_no_object_name": ["reasoner.use_object_name=false"],
     "paper_ablation_neither": ["reasoner.part_identification=false", "reasoner.task_reasoning=false"],
     "paper_ablation_task_only": ["reasoner.part_identification=false"],

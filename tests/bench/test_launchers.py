@@ -84,3 +84,14 @@ def test_optuna_tunes_part_selection_over_a_small_benchmark(tmp_path):
     for t in trials:
         m = json.loads(t.read_text())["variants"]["main"]["metrics"]
         assert m["n_items"] == 1 and m["part_selection"] in (0.0, 1.0)
+
+
+@pytest.mark.parametrize("bad, needle", [("none", "cannot read the argument 'none'"),
+                                         ("segmenter.no_such_key=1", "no_such_key")])
+def test_a_bad_override_fails_in_one_line_before_any_item_runs(tmp_path, capsys, bad, needle):
+    from shapegrasp.bench.cli import main
+
+    assert main(["--split", "dev", "--first", "1", "--out", str(tmp_path / "b"), bad]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("error:") and needle in err[0]
+    assert not (tmp_path / "b" / "results.jsonl").exists()

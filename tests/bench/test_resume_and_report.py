@@ -138,7 +138,7 @@ def test_report_renders_the_tables_with_the_papers_numbers(tmp_path):
                             {"n_items": 5, "seed": 0, "segmenter": "mask", "executor": False, "overrides": []})
     report = (tmp_path / "report.md").read_text()
     assert metrics["variants"]["main"]["metrics"]["part_selection"] == 0.6
-    assert "| Heuristic (main run) | 0.60 | 0.92 |" in report
+    assert "| This configuration (main run) | 0.60 | - |" in report
     assert "| 2D only (`decomp=2d`) | 0.50 | 0.86 |" in report
     assert "3D only (`decomp=3d`) | not run" in report
     assert "ShapeGrasp (GPT-4) | not run: no OPENAI_API_KEY" in report

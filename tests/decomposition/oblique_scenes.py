@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from shapegrasp.artifacts import CameraIntrinsics, ObjectMask, ObjectPoints, Observation
+from shapegrasp.shapes.ray_solids import box_interval, cylinder_interval
 
 
 @dataclass(frozen=True)
@@ -37,35 +38,20 @@ class Cup:
     floor: float = 0.0
 
 
-def _box_interval(o, d, lo, hi):
-    with np.errstate(divide="ignore", invalid="ignore"):
-        t1, t2 = (np.asarray(lo) - o) / d, (np.asarray(hi) - o) / d
-    return np.nanmax(np.minimum(t1, t2), axis=-1), np.nanmin(np.maximum(t1, t2), axis=-1)
 
 
-def _cylinder_interval(o, d, x, y, r, z0, z1):
-    px, py = o[..., 0] - x, o[..., 1] - y
-    a = d[..., 0] ** 2 + d[..., 1] ** 2
-    b = px * d[..., 0] + py * d[..., 1]
-    disc = b * b - a * (px * px + py * py - r * r)
-    root = np.sqrt(np.maximum(disc, 0.0))
-    with np.errstate(divide="ignore", invalid="ignore"):
-        ta, tb = (-b - root) / a, (-b + root) / a
-        za, zb = (z0 - o[..., 2]) / d[..., 2], (z1 - o[..., 2]) / d[..., 2]
-    t0, t1 = np.maximum(ta, np.minimum(za, zb)), np.minimum(tb, np.maximum(za, zb))
-    return np.where(disc > 0, t0, np.inf), np.where(disc > 0, t1, -np.inf)
 
 
 def first_hit(o: np.ndarray, d: np.ndarray, prim) -> np.ndarray:
     """Ray parameter of the first surface of ``prim`` (inf where the ray misses it)."""
     if isinstance(prim, Box):
-        t0, t1 = _box_interval(o, d, prim.lo, prim.hi)
+        t0, t1 = box_interval(o, d, prim.lo, prim.hi)
         return np.where((t1 >= t0) & (t0 > 0), t0, np.inf)
-    a0, a1 = _cylinder_interval(o, d, prim.x, prim.y, prim.radius, 0.0, prim.height)
+    a0, a1 = cylinder_interval(o, d, prim.x, prim.y, prim.radius, 0.0, prim.height)
     hit = (a1 >= a0) & (a0 > 0)
     if prim.wall <= 0:
         return np.where(hit, a0, np.inf)
-    b0, b1 = _cylinder_interval(o, d, prim.x, prim.y, prim.radius - prim.wall, prim.floor, prim.height + 1.0)
+    b0, b1 = cylinder_interval(o, d, prim.x, prim.y, prim.radius - prim.wall, prim.floor, prim.height + 1.0)
     in_cavity = (b1 >= b0) & (a0 >= b0) & (a0 <= b1)
     return np.where(hit, np.where(in_cavity, np.where(b1 < a1, b1, np.inf), a0), np.inf)
 

@@ -91,7 +91,22 @@ def test_line_of_sight_and_sliver_measures():
     assert aspect(shapely_box(0, 0, 10, 10)) == pytest.approx(1.0)
 
 
-def test_both_selectors_are_selectable_and_heuristic_stays_the_default():
-    assert compose_config([]).selector.plugin == "heuristic"
+def test_both_selectors_are_selectable_and_evidence_is_the_default():
+    assert compose_config([]).selector.plugin == "evidence"  # decomp=both
+    assert compose_config(["decomp=heuristic"]).selector.plugin == "heuristic"  # the paper's rule
     cfg = compose_config(["selector=evidence", "selector.omega=5"])
     assert cfg.selector.plugin == "evidence" and cfg.selector.omega == 5 and cfg.selector.alpha == 0.85
+
+
+def test_evidence_distrusts_a_3d_that_stayed_whole_because_its_search_found_no_split(make_stage, mug45):
+    # CoACD at a coarse threshold only (gamma 0.5, no convexity gate): the mug stays one part although
+    # its solid is not convex; 2D shows body and handle
+    p2, p3 = _decompose(make_stage, mug45, gamma_start=0.5, gamma_floor=0.5, convexity_gate=False)
+    assert p2.n_parts == 2 and p3.n_parts == 1 and p3.gamma == 0.5
+    paper = make_stage("heuristic", kind="selector").run(parts_2d=p2, parts_3d=p3, object_points=mug45.points)
+    assert paper.source == "3d"
+    out = make_stage("evidence", kind="selector").run(parts_2d=p2, parts_3d=p3, object_points=mug45.points)
+    assert out.source == "2d" and out.parts == p2.parts and "kept the object whole" in out.reason
+    kept = make_stage("evidence", kind="selector", distrust_unsplit_3d=False).run(
+        parts_2d=p2, parts_3d=p3, object_points=mug45.points)
+    assert kept.source == "3d"

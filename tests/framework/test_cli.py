@@ -207,3 +207,12 @@ def test_unknown_config_key_and_group_option_fail(run_cli):
         assert proc.returncode != 0
         assert "Traceback" not in proc.stderr
         assert "no_such" in proc.stderr
+
+
+@pytest.mark.parametrize("arg", ["none", "task=["])
+def test_an_argument_that_is_not_an_override_is_one_line_and_exit_2(run_cli, arg):
+    proc = run_cli(arg)
+    assert proc.returncode == 2, proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("error: cannot read the argument") and repr(arg) in lines[0]
+    assert "Traceback" not in proc.stderr
