@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import logging
 import os
-import re
 import threading
 import time
 from typing import Any, Literal
@@ -25,10 +24,12 @@ from typing import Any, Literal
 from pydantic import Field
 
 from shapegrasp.errors import ConfigError, MissingDependencyError, StageError
-from shapegrasp.llm import LLMBackend, LLMReply, redact
+from shapegrasp.llm import LLMBackend, LLMReply
 from shapegrasp.llm import structured_output as so
 from shapegrasp.llm.cache import ReplyCache, cache_key
-from shapegrasp.llm.retry import Backoff, parse_retry_after
+from shapegrasp.llm.litellm_transport import (TRANSIENT, Unsupported, blocking_reply, check_server_reachable,
+                                              classify_error, import_litellm, stream_reply)
+from shapegrasp.llm.retry import Backoff
 from shapegrasp.plugin import Params
 from shapegrasp.registry import register
 
@@ -38,51 +39,6 @@ _SECRET_WORDS = ("key", "token", "secret", "password", "authorization")
 NO_KEY = "not-needed"  # what OpenAI-compatible local servers (vLLM, Ollama, llama.cpp) accept
 _PROBED: dict[tuple[str, str | None], str] = {}  # (model, api_base) -> the form the probe found
 _PROBE_LOCK = threading.Lock()
-
-
-def _import_litellm() -> Any:
-    os.environ["LITELLM_LOCAL_MODEL_COST_MAP"] = "True"  # never fetch the cost map on import
-    try:
-        import litellm
-    except ImportError as exc:
-        raise MissingDependencyError(f"the litellm backend needs the 'litellm' package ({exc}); "
-                                     f"pip install litellm, or use llm=offline") from None
-    litellm.suppress_debug_info = True
-    litellm.telemetry = False
-    litellm.num_retries = 0
-    logging.getLogger("LiteLLM").setLevel(logging.WARNING)
-    return litellm
-
-
-def check_server_reachable(api_base: str, *, what: str, timeout_s: float = 3.0) -> None:
-    """A TCP connect to ``api_base``'s host and port; MissingDependencyError (one line, with
-    how to start a server) when nothing listens there, before any stage runs."""
-    import socket
-    from urllib.parse import urlparse
-
-    url = urlparse(str(api_base))
-    if not url.hostname:
-        raise ConfigError(f"llm.api_base {api_base!r} is not a URL (e.g. http://127.0.0.1:8000/v1)")
-    port = url.port or (443 if url.scheme == "https" else 80)
-    try:
-        with socket.create_connection((url.hostname, port), timeout=timeout_s):
-            return
-    except OSError as exc:
-        raise MissingDependencyError(
-            f"cannot reach {what} at {api_base} ({exc.strerror or exc}): start it first (vLLM: "
-            f"`vllm serve MODEL --port {port}`; Ollama: `ollama serve`; llama.cpp: llm=local starts "
-            f"one for you), or point llm.api_base at a running server") from None
-
-
-_TRANSIENT = frozenset({"rate_limit", "timeout", "connection", "server"})
-
-
-class _ReplyTimeout(Exception):
-    """The streamed reply ran past ``timeout_s`` (the stream was closed)."""
-
-
-class _Unsupported(Exception):
-    """A probe request the server refused (any HTTP error status)."""
 
 
 @register("litellm")
@@ -125,7 +81,7 @@ class LiteLLMBackend(LLMBackend):
         if not p.model.strip() or p.model.strip() == "???":
             raise ConfigError("llm.model is empty: give a litellm model string, e.g. "
                               "llm.model=gpt-4o or llm.model=openai/<name> with llm.api_base=<url>")
-        litellm = _import_litellm()
+        litellm = import_litellm()
         self.api_base: str | None = p.api_base
         try:
             _, self.provider, _, _ = litellm.get_llm_provider(model=p.model, api_base=p.api_base)
@@ -164,7 +120,7 @@ class LiteLLMBackend(LLMBackend):
         if self.params.vision is not None:
             return self.params.vision
         try:
-            return bool(_import_litellm().supports_vision(model=self.params.model))
+            return bool(import_litellm().supports_vision(model=self.params.model))
         except Exception:  # unknown model strings: litellm cannot tell
             return False
 
@@ -210,7 +166,7 @@ class LiteLLMBackend(LLMBackend):
                                   so.PROBE_MAX_TOKENS)
             try:
                 raw = self._send(kwargs, probe=True)
-            except _Unsupported as exc:
+            except Unsupported as exc:
                 tried.append(f"{form}: refused ({exc})")
                 continue
             if so.probe_accepts(form, raw["text"]):
@@ -273,7 +229,7 @@ class LiteLLMBackend(LLMBackend):
 
     def _send(self, kwargs: dict[str, Any], *, probe: bool = False) -> dict[str, Any]:
         """One reply, with retries on transient failures; a dict of its text and figures."""
-        litellm = _import_litellm()
+        litellm = import_litellm()
         p = self.params
         attempts = 0
         t_first = time.perf_counter()
@@ -282,16 +238,19 @@ class LiteLLMBackend(LLMBackend):
             if self.api_base:  # a restarted managed server listens on a new port
                 kwargs = {**kwargs, "api_base": self.api_base}
             try:
-                raw = self._stream(litellm, kwargs) if p.stream else self._blocking(litellm, kwargs)
+                raw = (stream_reply(litellm, kwargs, p.timeout_s) if p.stream
+                       else blocking_reply(litellm, kwargs, f"{p.model!r}{self._where()}"))
                 raw["attempts"] = attempts
                 return raw
             except Exception as exc:  # classified below; nothing from litellm escapes raw
-                kind, retry_after, summary = self._classify(litellm, exc)
+                kind, retry_after, summary = classify_error(litellm, exc, timeout_s=p.timeout_s,
+                                                            secrets=self.secret_values(),
+                                                            api_key_env=p.api_key_env)
                 if probe and kind in ("server", "not_found", "rejected", "other"):
-                    raise _Unsupported(summary) from None
+                    raise Unsupported(summary) from None
                 if kind == "timeout" and not p.stream:
                     self._abandoned()
-                if kind not in _TRANSIENT:
+                if kind not in TRANSIENT:
                     raise StageError(f"llm {p.model!r}{self._where()}: {summary}") from None
                 if attempts > p.max_retries:
                     raise StageError(f"llm {p.model!r}{self._where()} failed {attempts} time(s) in "
@@ -306,115 +265,5 @@ class LiteLLMBackend(LLMBackend):
         """A blocking request timed out: the server may still be generating it (a backend
         that owns its server restarts it here)."""
 
-    def _stream(self, litellm: Any, kwargs: dict[str, Any]) -> dict[str, Any]:
-        t0 = time.perf_counter()
-        deadline = t0 + self.params.timeout_s
-        resp = litellm.completion(**kwargs, stream=True, stream_options={"include_usage": True})
-        parts: list[str] = []
-        finish = model = usage = first = None
-        chunks = 0
-        try:
-            for chunk in resp:
-                choices = getattr(chunk, "choices", None) or []
-                if choices:
-                    content = getattr(choices[0].delta, "content", None)
-                    if content:
-                        parts.append(content)
-                        chunks += 1
-                        if first is None:
-                            first = time.perf_counter() - t0
-                    finish = getattr(choices[0], "finish_reason", None) or finish
-                model = getattr(chunk, "model", None) or model
-                usage = getattr(chunk, "usage", None) or usage
-                if time.perf_counter() > deadline:
-                    raise _ReplyTimeout()
-        finally:
-            _close(resp)
-        prompt, completion = self._tokens(usage, chunks)
-        return {"text": "".join(parts), "model": model, "latency_s": time.perf_counter() - t0,
-                "first_token_s": first, "prompt_tokens": prompt, "completion_tokens": completion,
-                "finish_reason": finish}
-
-    def _tokens(self, usage: Any, chunks: int) -> tuple[int | None, int | None]:
-        """(prompt, completion) tokens of a streamed reply: the usage litellm reports (the
-        server's where it sends one, else litellm's own count), the chunk count as a fallback."""
-        prompt = getattr(usage, "prompt_tokens", None) if usage is not None else None
-        completion = getattr(usage, "completion_tokens", None) if usage is not None else None
-        return prompt, completion if completion else (chunks or None)
-
-    def _blocking(self, litellm: Any, kwargs: dict[str, Any]) -> dict[str, Any]:
-        t0 = time.perf_counter()
-        resp = litellm.completion(**kwargs)
-        try:
-            choice = resp.choices[0]
-            text = choice.message.content or ""
-        except (AttributeError, IndexError, TypeError):
-            raise StageError(f"llm {self.params.model!r}{self._where()} returned a reply without "
-                             f"choices[0].message.content") from None
-        usage = getattr(resp, "usage", None)
-        return {"text": text, "model": getattr(resp, "model", None), "latency_s": time.perf_counter() - t0,
-                "first_token_s": None, "prompt_tokens": getattr(usage, "prompt_tokens", None),
-                "completion_tokens": getattr(usage, "completion_tokens", None),
-                "finish_reason": getattr(choice, "finish_reason", None)}
-
     def _where(self) -> str:
         return f" at {self.api_base}" if self.api_base else ""
-
-    def _classify(self, litellm: Any, exc: Exception) -> tuple[str, float | None, str]:
-        """(kind, Retry-After seconds, one-line summary without secrets); the kinds in
-        ``_TRANSIENT`` are retried."""
-        if isinstance(exc, StageError):
-            return "other", None, str(exc)
-        if isinstance(exc, _ReplyTimeout):
-            return "timeout", None, (f"no complete reply within {self.params.timeout_s:g} s (timeout; the "
-                                f"stream was closed, so the server stopped generating it)")
-        ex = litellm.exceptions
-        exc = _unwrap(exc)
-        status = getattr(exc, "status_code", None)
-        msg = " ".join(str(getattr(exc, "message", None) or exc).split())
-        msg = re.sub(r"^(litellm\.\w+:\s*)?(\w+Error:\s*)?(\w+Exception\s*-\s*)?", "", msg)
-        msg = redact(msg, self.secret_values())[:300]
-        retry_after = None
-        response = getattr(exc, "response", None)
-        headers = getattr(response, "headers", None) or getattr(exc, "headers", None)
-        if headers is not None:
-            try:
-                retry_after = parse_retry_after(headers.get("retry-after"))
-            except Exception:
-                retry_after = None
-        if isinstance(exc, ex.AuthenticationError):
-            env = self.params.api_key_env
-            return "auth", None, (f"the server rejected the API key"
-                                 f"{f' from {env}' if env else ' (none was sent; set llm.api_key_env)'}: {msg}")
-        if isinstance(exc, ex.RateLimitError):
-            return "rate_limit", retry_after, f"rate limited (HTTP 429): {msg}"
-        if isinstance(exc, ex.Timeout) or "timed out" in msg.lower():
-            return "timeout", None, f"no reply within {self.params.timeout_s:g} s (timeout)"
-        if isinstance(exc, ex.APIConnectionError) or "connection error" in msg.lower():
-            return "connection", None, f"cannot reach the server (connection error: {msg})"
-        if isinstance(exc, (ex.InternalServerError, ex.ServiceUnavailableError, ex.BadGatewayError)) or \
-                (isinstance(status, int) and status >= 500):
-            return "server", retry_after, f"server error (HTTP {status}): {msg}"
-        if isinstance(exc, ex.NotFoundError):
-            return "not_found", None, f"model or endpoint not found (HTTP 404): {msg}"
-        if isinstance(exc, (ex.BadRequestError, ex.UnprocessableEntityError)):
-            return "rejected", None, f"the request was rejected (HTTP {status}): {msg}"
-        return "other", None, f"{type(exc).__name__}: {msg}"
-
-
-def _unwrap(exc: BaseException) -> BaseException:
-    """The error behind litellm's mid-stream wrapper (MidStreamFallbackError)."""
-    inner = getattr(exc, "original_exception", None)
-    return inner if isinstance(inner, BaseException) else exc
-
-
-def _close(resp: Any) -> None:
-    """Close a litellm stream's HTTP connection (the server then stops generating)."""
-    for obj in (getattr(resp, "completion_stream", None), resp):
-        close = getattr(obj, "close", None)
-        if callable(close):
-            try:
-                close()
-            except Exception:  # noqa: BLE001 - closing a broken stream must not mask its error
-                pass
-            return
