@@ -107,12 +107,7 @@ class JacoSim(Executor):
         p = self.params
         T = grasp_matrix(grasp, observation)
         accepted = list(simulation.accepted_parts)
-        cfg = EpisodeConfig(pregrasp_m=p.pregrasp_m, lift_m=p.lift_m, grasp_depth_m=p.grasp_depth_m,
-                            table_clearance_m=p.table_clearance_m, hold_s=p.hold_s,
-                            approach_speed=p.approach_speed,
-                            success_rise_m=p.success_rise_m, ik_random_seeds=p.ik_random_seeds,
-                            keep_thumb_side=p.keep_thumb_side,
-                            frames=p.gif_frames if gif is not None else 0)
+        cfg = EpisodeConfig.from_params(p, frames=p.gif_frames if gif is not None else 0)
         try:
             res = run_episode(simulation, T, cfg, render_frames=gif is not None)
         except RuntimeError as exc:  # SAPIEN/PhysX raise RuntimeError; record, do not crash the run

@@ -150,12 +150,19 @@ class StereoSensor:
     tuned to the benchmark.
     """
 
-    dropout_glossy: float = 0.1
-    dropout_metal: float = 0.4
-    dropout_glass: float = 0.8
-    glass_see_through: float = 0.5
-    baseline_m: float = 0.02
-    blob_px: float = 2.0
+    dropout_glossy: float
+    dropout_metal: float
+    dropout_glass: float
+    glass_see_through: float
+    baseline_m: float
+    blob_px: float
+
+    @classmethod
+    def from_params(cls, p: Any) -> "StereoSensor":
+        """The sensor of a scene's parameters (the ``sim`` scene plugin's Params, where each
+        value and its default is documented)."""
+        return cls(dropout_glossy=p.dropout_glossy, dropout_metal=p.dropout_metal, dropout_glass=p.dropout_glass,
+                   glass_see_through=p.glass_see_through, baseline_m=p.stereo_baseline_m, blob_px=p.dropout_blob_px)
 
     def dropout(self, material: str) -> float:
         return {"glossy": self.dropout_glossy, "metal": self.dropout_metal,

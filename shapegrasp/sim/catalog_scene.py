@@ -175,8 +175,6 @@ def _materials(part_ids: np.ndarray, spec: ObjectSpec, shape_ids: np.ndarray, cl
 def _stereo(p: Any, depth, materials, cam, c2w, table_top_z: float, seed: int):
     from .camera import StereoSensor, stereo_depth
 
-    sensor = StereoSensor(dropout_glossy=p.dropout_glossy, dropout_metal=p.dropout_metal,
-                          dropout_glass=p.dropout_glass, glass_see_through=p.glass_see_through,
-                          baseline_m=p.stereo_baseline_m, blob_px=p.dropout_blob_px)
+    sensor = StereoSensor.from_params(p)
     return stereo_depth(depth, materials, sensor, intrinsics=cam.intrinsics,
                         camera_to_world=c2w, table_top_z=table_top_z, rng=np.random.default_rng([seed, 2]))

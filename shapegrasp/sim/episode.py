@@ -89,13 +89,12 @@ def _path(qs: list[np.ndarray], k: int, n: int) -> np.ndarray:
     return qs[i] + (x - i) * (qs[i + 1] - qs[i])
 
 
-def run_episode(handle: SimulationHandle, T_grasp: np.ndarray, cfg: EpisodeConfig | None = None,
+def run_episode(handle: SimulationHandle, T_grasp: np.ndarray, cfg: EpisodeConfig,
                 render_frames: bool = True) -> EpisodeResult:
     """Rebuild the world of ``handle``, add the arm at home, and try the grasp ``T_grasp`` (4x4 world)."""
     from .camera import Camera, look_at
     from .scene_builder import build_world, pose_from_tuple
 
-    cfg = cfg or EpisodeConfig()
     t0 = time.perf_counter()
     rng = np.random.default_rng(handle.seed)
     world = build_world(handle.object_spec, pose_from_tuple(handle.object_pose), timestep=handle.timestep,

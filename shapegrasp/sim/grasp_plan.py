@@ -8,6 +8,7 @@ Cartesian space, and a check that the approach from home keeps the arm off the t
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -21,26 +22,36 @@ TIP_DIP_M = PROX_LEN * (1.0 - np.cos(FINGER_SPLAY))
 
 @dataclass
 class EpisodeConfig:
-    """Distances (m) and phase durations (s) of one episode; see the `jaco_sim` executor's parameters."""
+    """Distances (m) and phase durations (s) of one episode. The values the `jaco_sim` executor
+    exposes have no default here: they come from its Params (:meth:`from_params`), where each is
+    documented with its default."""
 
-    pregrasp_m: float = 0.10
-    lift_m: float = 0.10
-    grasp_depth_m: float = 0.02  # how far past the planned (surface) point the pads go
-    table_clearance_m: float = 0.0015  # fingertips stay this far above the table
-    approach_speed: float = 1.0  # fraction of the joint velocity limits on the approach from home
+    pregrasp_m: float
+    lift_m: float
+    grasp_depth_m: float  # how far past the planned (surface) point the pads go
+    table_clearance_m: float  # fingertips stay this far above the table
+    approach_speed: float  # fraction of the joint velocity limits on the approach from home
+    hold_s: float
+    success_rise_m: float
+    ik_random_seeds: int
+    # the thumb comes down on the side the planned closing axis (x) points to; the hand is turned
+    # half a turn (thumb on the other side) only when the planned pose cannot be reached
+    keep_thumb_side: bool
     descend_s: float = 1.0
     close_s: float = 0.8
     lift_s: float = 1.0
-    hold_s: float = 1.0
-    success_rise_m: float = 0.05
-    ik_random_seeds: int = 8
     waypoints: int = 8
-    # the thumb comes down on the side the planned closing axis (x) points to; the hand is turned
-    # half a turn (thumb on the other side) only when the planned pose cannot be reached
-    keep_thumb_side: bool = True
     frames: int = 8  # GIF frames; 0 = none
     frame_size: tuple[int, int] = (200, 150)
     home: tuple[float, ...] = tuple(HOME)
+
+    @classmethod
+    def from_params(cls, p: Any, **over: Any) -> "EpisodeConfig":
+        """The episode of the `jaco_sim` executor's parameters ``p``, with ``over`` replacing fields."""
+        values = {k: getattr(p, k) for k in ("pregrasp_m", "lift_m", "grasp_depth_m", "table_clearance_m",
+                                             "approach_speed", "hold_s", "success_rise_m", "ik_random_seeds",
+                                             "keep_thumb_side")}
+        return cls(**{**values, "frames": getattr(p, "gif_frames", 8), **over})
 
 
 @dataclass

@@ -92,7 +92,8 @@ def render(objects: list[tuple[ObjectSpec, tuple[float, float, float], float]], 
     placed (no settling), with stereo occlusion and range noise (sigma ``noise_m`` at 0.6 m)."""
     import sapien
 
-    from shapegrasp.sim.camera import Camera, StereoSensor, stereo_depth
+    from shapegrasp.sim.camera import Camera, stereo_depth
+    from support.sim_objects import stereo_sensor
     from shapegrasp.sim.scene_builder import build_object, build_world
 
     def pose(xyz, yaw):
@@ -115,7 +116,7 @@ def render(objects: list[tuple[ObjectSpec, tuple[float, float, float], float]], 
         obj_ids[frame.shape_ids == sid] = k
         part_ids[frame.shape_ids == sid] = part
     rng = np.random.default_rng(seed)
-    depth, _ = stereo_depth(frame.depth, np.zeros(obj_ids.shape, np.int64), StereoSensor(),
+    depth, _ = stereo_depth(frame.depth, np.zeros(obj_ids.shape, np.int64), stereo_sensor(),
                             intrinsics=cam.intrinsics, camera_to_world=c2w, table_top_z=0.0, rng=rng)
     depth = depth + rng.normal(0.0, noise_m, depth.shape) * (np.nan_to_num(depth) / 0.6) ** 2
     return Render(rgb=frame.rgb, depth=depth.astype(np.float32), intrinsics=cam.intrinsics,

@@ -4,10 +4,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from shapegrasp.sim.episode import EpisodeConfig, run_episode
+from shapegrasp.sim.episode import run_episode
 from shapegrasp.sim.handle import SimulationHandle
 from shapegrasp.sim.scene_builder import build_world, pose_tuple, settle
-from support.sim_objects import hammer_spec, top_down
+from support.sim_objects import episode_config, hammer_spec, top_down
 
 pytestmark = [pytest.mark.sim, pytest.mark.slow]
 
@@ -40,7 +40,7 @@ def _handle_grasp(handle: SimulationHandle) -> np.ndarray:
 
 def test_handle_grasp_lifts_and_is_deterministic(hammer_world):
     T = _handle_grasp(hammer_world)
-    cfg = EpisodeConfig(hold_s=0.5, frames=3)
+    cfg = episode_config(hold_s=0.5, frames=3)
     a = run_episode(hammer_world, T, cfg)
     assert a.success, a.reason
     assert a.lift_height_m >= 0.05
@@ -52,7 +52,7 @@ def test_handle_grasp_lifts_and_is_deterministic(hammer_world):
 
 def test_grasp_on_empty_table_fails_with_reason(hammer_world):
     T = top_down((-0.15, -0.15, 0.0), (1.0, 0.0))
-    res = run_episode(hammer_world, T, EpisodeConfig(hold_s=0.2, frames=0), render_frames=False)
+    res = run_episode(hammer_world, T, episode_config(hold_s=0.2, frames=0), render_frames=False)
     assert res.attempted and not res.success
     assert "never touched" in res.reason and res.touched_parts == []
     assert res.lift_height_m < 0.01
@@ -60,6 +60,6 @@ def test_grasp_on_empty_table_fails_with_reason(hammer_world):
 
 def test_unreachable_grasp_is_a_recorded_failure(hammer_world):
     T = top_down((1.6, 0.0, 0.05), (0.0, 1.0))
-    res = run_episode(hammer_world, T, EpisodeConfig(frames=0), render_frames=False)
+    res = run_episode(hammer_world, T, episode_config(frames=0), render_frames=False)
     assert not res.attempted and not res.success
     assert res.reason.startswith("unreachable")

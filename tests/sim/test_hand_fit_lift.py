@@ -31,7 +31,8 @@ from shapegrasp.artifacts import (
     PartReasoning,
     SelectedDecomposition,
 )
-from shapegrasp.sim.episode import EpisodeConfig, run_episode
+from support.sim_objects import episode_config
+from shapegrasp.sim.episode import run_episode
 from shapegrasp.sim.object_spec import ObjectSpec, PartSpec
 
 pytestmark = [pytest.mark.sim, pytest.mark.slow]
@@ -97,7 +98,7 @@ def _lift(scene, grasp, **cfg):
     from shapegrasp_plugins.executor.jaco_sim import grasp_matrix
 
     obs, handle = scene[0], scene[1]
-    res = run_episode(handle, grasp_matrix(grasp, obs), EpisodeConfig(hold_s=0.5, frames=0, **cfg),
+    res = run_episode(handle, grasp_matrix(grasp, obs), episode_config(hold_s=0.5, frames=0, **cfg),
                       render_frames=False)
     pads = {k: set(v) for k, v in res.pad_parts.items()}
     return res, pads

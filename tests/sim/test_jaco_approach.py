@@ -4,12 +4,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from shapegrasp.sim.episode import EpisodeConfig, grasp_target, run_episode
+from shapegrasp.sim.episode import grasp_target, run_episode
 from shapegrasp.sim.handle import SimulationHandle
 from shapegrasp.sim.jaco import HOME, min_jerk, min_jerk_duration, wrap_near
 from shapegrasp.sim.jaco_urdf import VELOCITY
 from shapegrasp.sim.object_spec import ObjectSpec, PartSpec
-from support.sim_objects import box_spec, top_down
+from support.sim_objects import box_spec, episode_config, top_down
 
 pytestmark = [pytest.mark.sim]
 
@@ -41,7 +41,7 @@ def test_arm_starts_at_home_and_arrives_at_the_pregrasp():
 
     handle = _box_handle()
     T = top_down((0.0, 0.0, 0.04), (0.0, 1.0))
-    cfg = EpisodeConfig(hold_s=0.3, frames=0)
+    cfg = episode_config(hold_s=0.3, frames=0)
     res = run_episode(handle, T, cfg, render_frames=False)
     assert res.success, res.reason
     d = res.details
@@ -70,7 +70,7 @@ def test_approach_blocked_by_a_tall_box_is_a_recorded_failure():
                  density=3000.0)])
     handle = SimulationHandle(object_spec=spec, object_pose=(0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0), seed=0)
     T = top_down((0.05, 0.0, 0.04), (0.0, 1.0))
-    res = run_episode(handle, T, EpisodeConfig(hold_s=0.2, frames=0), render_frames=False)
+    res = run_episode(handle, T, episode_config(hold_s=0.2, frames=0), render_frames=False)
     assert res.attempted and not res.success
     assert res.reason.startswith("collision on the approach"), res.reason
     assert "-> object" in res.reason and res.details["approach_collision"]

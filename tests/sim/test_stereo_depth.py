@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from shapegrasp.artifacts.observation import CameraIntrinsics
+from support.sim_objects import stereo_sensor
 from shapegrasp.sim.camera import StereoSensor, intrinsics_for, look_at, occlusion_band, plane_depth, stereo_depth
 from shapegrasp.sim.object_spec import MATERIALS
 
@@ -38,7 +39,7 @@ def _run(sensor: StereoSensor, seed: int = 0):
 
 
 def test_dropout_follows_the_material():
-    depth, materials, out, counts = _run(StereoSensor(baseline_m=0.0))
+    depth, materials, out, counts = _run(stereo_sensor(baseline_m=0.0))
     nan = np.isnan(out)
     obj = depth < 0.59
     assert not nan[obj & (materials == MATTE)].any()  # matte: all valid
@@ -49,7 +50,7 @@ def test_dropout_follows_the_material():
 
 
 def test_valid_glass_pixels_may_read_the_table_behind():
-    depth, materials, out, counts = _run(StereoSensor(baseline_m=0.0, dropout_metal=0.0, dropout_glass=0.0,
+    depth, materials, out, counts = _run(stereo_sensor(baseline_m=0.0, dropout_metal=0.0, dropout_glass=0.0,
                                                       glass_see_through=0.5))
     glass = materials == GLASS
     through = glass & (np.abs(out - 0.6) < 1e-5)
@@ -62,7 +63,7 @@ def test_valid_glass_pixels_may_read_the_table_behind():
 def test_blobs_are_spatially_correlated():
     """Matching works on windows: a missing pixel's neighbour is missing more often than the base rate."""
     for blob_px, correlated in ((2.0, True), (0.0, False)):
-        _, materials, out, _ = _run(StereoSensor(baseline_m=0.0, dropout_metal=0.4, blob_px=blob_px))
+        _, materials, out, _ = _run(stereo_sensor(baseline_m=0.0, dropout_metal=0.4, blob_px=blob_px))
         nan = np.isnan(out)[30:90, 80:105]
         both = (nan[:, 1:] & nan[:, :-1]).sum() / max(nan[:, :-1].sum(), 1)
         assert (both > 0.7) == correlated, both
@@ -84,14 +85,14 @@ def test_occlusion_band_left_of_near_edges():
 
 
 def test_seeded_and_deterministic():
-    sensor = StereoSensor()
+    sensor = stereo_sensor()
     a, b, c = _run(sensor, 5)[2], _run(sensor, 5)[2], _run(sensor, 6)[2]
     assert np.array_equal(a, b, equal_nan=True)
     assert not np.array_equal(a, c, equal_nan=True)
 
 
 def test_a_perfect_sensor_changes_nothing():
-    depth, _, out, counts = _run(StereoSensor(dropout_glossy=0, dropout_metal=0, dropout_glass=0,
+    depth, _, out, counts = _run(stereo_sensor(dropout_glossy=0, dropout_metal=0, dropout_glass=0,
                                               glass_see_through=0, baseline_m=0))
     assert np.array_equal(out, depth) and out is not depth
     assert counts == {"material_dropout_px": 0, "see_through_px": 0, "occluded_px": 0}

@@ -13,12 +13,12 @@ import sapien
 
 from shapegrasp.artifacts import ExecutionOutcome
 from shapegrasp.bench.metrics import strict_lift
-from shapegrasp.sim.episode import EpisodeConfig, run_episode
+from shapegrasp.sim.episode import run_episode
 from shapegrasp.sim.handle import SimulationHandle
 from shapegrasp.sim.jaco import pose_to_matrix
 from shapegrasp.sim.object_spec import ObjectSpec, PartSpec
 from shapegrasp.sim.scene_builder import build_world, pose_from_tuple, pose_tuple, settle
-from support.sim_objects import top_down
+from support.sim_objects import episode_config, top_down
 
 pytestmark = [pytest.mark.sim, pytest.mark.slow]
 
@@ -42,7 +42,7 @@ def _outcome(handle: SimulationHandle, local_xyz, closing_local=(0.0, 1.0, 0.0))
     O = pose_to_matrix(pose_from_tuple(handle.object_pose))
     at = O @ np.array([*local_xyz, 1.0])
     res = run_episode(handle, top_down(at[:3], O[:3, :3] @ np.array(closing_local)),
-                      EpisodeConfig(hold_s=1.0, frames=0), render_frames=False)
+                      episode_config(hold_s=1.0, frames=0), render_frames=False)
     assert res.touched_parts, "the fingers must touch the object: only the physics may decide"
     pinched = bool(res.pad_parts.get("thumb")) and bool(res.pad_parts.get("finger_1") or res.pad_parts.get("finger_2"))
     return ExecutionOutcome(executor="jaco_sim", attempted=res.attempted, success=res.success,

@@ -28,3 +28,23 @@ def top_down(position, closing_dir) -> np.ndarray:
     T = np.eye(4)
     T[:3, 0], T[:3, 1], T[:3, 2], T[:3, 3] = x, np.cross(z, x), z, position
     return T
+
+
+def episode_config(**over):
+    """An EpisodeConfig with the `jaco_sim` executor's parameter defaults (its Params), ``over`` replaced."""
+    from shapegrasp.registry import registry
+    from shapegrasp.sim.episode import EpisodeConfig
+
+    return EpisodeConfig.from_params(registry("executor").get("jaco_sim").Params(), **over)
+
+
+def stereo_sensor(**over):
+    """The `sim` scene's stereo sensor at its parameter defaults (its Params), ``over`` replaced."""
+    from dataclasses import replace
+    from types import SimpleNamespace
+
+    from shapegrasp.registry import registry
+    from shapegrasp.sim.camera import StereoSensor
+
+    fields = registry("scene").get("sim").Params.model_fields
+    return replace(StereoSensor.from_params(SimpleNamespace(**{k: f.default for k, f in fields.items()})), **over)
