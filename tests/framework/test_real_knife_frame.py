@@ -31,7 +31,7 @@ def authors_mask() -> np.ndarray:
     return m > 127
 
 
-@pytest.fixture(scope="module", params=["2d", "3d", "heuristic"])
+@pytest.fixture(scope="module", params=["2d", "3d", "both"])  # both: the default
 def knife_run(request, tmp_path_factory):
     out = run_pipeline(compose_config(_overrides(request.param)), tmp_path_factory.mktemp(f"knife_{request.param}"),
                        write_pictures=False)
