@@ -16,6 +16,7 @@ from __future__ import annotations
 import json
 import math
 import re
+from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -48,11 +49,12 @@ class Parsed:
     deviations: list[str] = field(default_factory=list)
 
 
-class _Schema:
+class _Schema(ABC):
     """What the node and choice schemas share: reading candidates, reporting the best failure."""
 
+    @abstractmethod
     def _check(self, cand: Candidate) -> tuple[dict[str, Any] | None, list[str], list[str]]:
-        raise NotImplementedError
+        """(the validated value or None, its problems, the deviations accepted) of one candidate."""
 
     def parse(self, reply: str, *, finish_reason: str | None = None) -> dict[str, Any]:
         """The validated value; raises ReplyError whose message lists every problem found."""
