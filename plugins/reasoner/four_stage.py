@@ -73,16 +73,10 @@ class FourStageReasoner(Reasoner):
                   "object": observation.object_name, "task": observation.task,
                   "prompt_templates": {k: str(v) for k, v in prompts.sources.items()}})
         chain = ReasoningChain(backend, prompts, transcript, p, gripper_width_cm=width, attributes=attributes)
-        try:
-            result = chain.run(observation.object_name, observation.task,
-                               render_graph_text(graph, include_width=include_width), graph.node_ids)
-        except Exception as exc:
-            transcript.outcome = {"ok": False, "error": str(exc)}
-            raise
-        else:
-            transcript.outcome = {"ok": True, "labels": result.labels, "scores": result.scores}
-        finally:
-            transcript.write()
+        result = transcript.run(
+            lambda: chain.run(observation.object_name, observation.task,
+                              render_graph_text(graph, include_width=include_width), graph.node_ids),
+            lambda r: {"labels": r.labels, "scores": r.scores})
 
         ids = graph.node_ids
         notes: list[str] = []

@@ -70,18 +70,12 @@ class VLMMarksReasoner(Reasoner):
                   "ablations": ablations, "object": observation.object_name, "task": observation.task,
                   "numbering": numbering, "prompt_templates": {k: str(prompts.sources[k])
                                                                for k in ("marks", "marks_repair")}})
-        try:
-            choice = ask_for_part(backend, prompts, transcript, rgb_marked=image, node_ids=graph.node_ids,
-                                  object_name=observation.object_name, task=observation.task,
-                                  use_object_name=p.use_object_name, max_repairs=p.max_repairs,
-                                  max_tokens=p.max_tokens, image_note=PICTURE_NAME)
-        except Exception as exc:
-            transcript.outcome = {"ok": False, "error": str(exc)}
-            raise
-        else:
-            transcript.outcome = {"ok": True, "part": choice.number, "node": choice.node_id}
-        finally:
-            transcript.write()
+        choice = transcript.run(
+            lambda: ask_for_part(backend, prompts, transcript, rgb_marked=image, node_ids=graph.node_ids,
+                                 object_name=observation.object_name, task=observation.task,
+                                 use_object_name=p.use_object_name, max_repairs=p.max_repairs,
+                                 max_tokens=p.max_tokens, image_note=PICTURE_NAME),
+            lambda c: {"part": c.number, "node": c.node_id})
         ids = graph.node_ids
         ranking = [choice.node_id] + [n for n in ids if n != choice.node_id]
         scores = {n: float(p.score_max if n == choice.node_id else p.score_min) for n in ids}

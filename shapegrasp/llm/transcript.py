@@ -4,10 +4,12 @@ from __future__ import annotations
 import json
 import time
 from pathlib import Path
-from typing import Any
+from typing import Any, Callable, TypeVar
 
 from .backend import LLMReply, redact
 from ..atomic_io import write_json_atomic
+
+T = TypeVar("T")
 
 
 class Transcript:
@@ -99,6 +101,20 @@ class Transcript:
     def to_dict(self) -> dict[str, Any]:
         return {**self.meta, "outcome": self.outcome, "totals": self.stats(), "calls": self.calls,
                 "messages": self.messages}
+
+    def run(self, conversation: Callable[[], T], outcome: Callable[[T], dict[str, Any]]) -> T:
+        """``conversation()``, its ``outcome`` recorded (or the error it raised), and the
+        transcript written in either case."""
+        try:
+            result = conversation()
+        except Exception as exc:
+            self.outcome = {"ok": False, "error": str(exc)}
+            raise
+        else:
+            self.outcome = {"ok": True, **outcome(result)}
+            return result
+        finally:
+            self.write()
 
     def write(self) -> Path | None:
         """Write the transcript (atomically) with secrets scrubbed; no-op without a path."""
