@@ -136,20 +136,22 @@ class GraspClient:
         return self._answer(self._send("GET", "/health"))
 
     def grasp(self, rgb: Any, depth: Any, camera: Any, in_points: Sequence[Sequence[float]], object: str,
-              task: str, *, overrides: Sequence[str] | None = None, camera_to_base: Any = None,
+              task: str, *, options: Mapping[str, Any] | None = None, camera_to_base: Any = None,
               object_attributes: Sequence[str] | None = None, pictures: bool = False,
               camera_frame_id: str | None = None, base_frame_id: str | None = None,
               stamp_s: float | None = None, mask: Any = None, confidence: Any = None,
               timeout: float | None = None) -> GraspResult:
-        """``POST /grasp`` with one frame; the answer, or GraspError with the server's message."""
+        """``POST /grasp`` with one frame; the answer, or GraspError with the server's message.
+        ``options``: the per-request options the service allows (``{"decomp": "2d"}``; its
+        ``/health`` lists them)."""
         files = {"rgb": _image_file("rgb", rgb), "depth": _image_file("depth", depth), "camera": _camera_file(camera)}
         for name, value in (("mask", mask), ("confidence", confidence)):
             if value is not None:
                 files[name] = _image_file(name, value)
         data: dict[str, str] = {"in_points": json.dumps(np.asarray(in_points).tolist()), "object": object,
                                 "task": task, "pictures": "true" if pictures else "false"}
-        if overrides:
-            data["overrides"] = json.dumps(list(overrides))
+        if options:
+            data["options"] = json.dumps(dict(options))
         if camera_to_base is not None:
             data["camera_to_base"] = json.dumps(np.asarray(camera_to_base, dtype=float).tolist())
         if object_attributes:

@@ -16,6 +16,7 @@ import numpy as np
 
 from ..artifacts import CameraIntrinsics
 from ..errors import InputError
+from .images import existing_file
 
 REQUIRED_KEYS = ("fx", "fy", "cx", "cy")
 
@@ -42,9 +43,7 @@ def _number(data: dict[str, Any], key: str, p: Path, *, positive: bool = False) 
 
 def read_camera(path: str | Path) -> CameraFile:
     """Parse a camera JSON file; a missing or malformed key is an InputError naming it."""
-    p = Path(path).expanduser()
-    if not p.is_file():
-        raise InputError(f"camera file not found: {p}")
+    p = existing_file(path, "camera")
     try:
         data = json.loads(p.read_text())
     except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:

@@ -10,6 +10,7 @@ from pydantic import ValidationError
 
 from ..artifacts import CameraIntrinsics, Observation
 from ..errors import InputError
+from ..input_checks import check_intrinsics, finite_number
 from .camera import read_camera
 from .images import check_same_size, read_confidence, read_depth, read_mask, read_rgb
 
@@ -47,6 +48,8 @@ def load_frame(rgb: str | Path, depth: str | Path, camera: str | Path, *,
     if (cam.width is not None and cam.width != w) or (cam.height is not None and cam.height != h):
         raise InputError(f"camera file {camera} is for {cam.width}x{cam.height} images but the rgb "
                          f"is {w}x{h}; give the intrinsics of this image size")
+    k = cam.intrinsics
+    check_intrinsics(k.fx, k.fy, k.cx, k.cy, w, h, f"camera file {camera}")
     source = {"rgb": str(rgb), "depth": str(depth), "camera": str(camera), "depth_scale": used_scale}
     if mask:
         source["mask"] = str(mask)
@@ -65,15 +68,23 @@ def parse_in_points(points: Any) -> list[tuple[int, int]]:
             points = yaml.safe_load(points)
         except yaml.YAMLError:
             raise InputError(f"in_points {points!r} is not a list like [[u, v], [u, v]]") from None
-    try:
-        out = [(int(round(float(p[0]))), int(round(float(p[1])))) for p in points]
-        if any(len(p) != 2 for p in points):
-            raise ValueError
-    except (TypeError, ValueError, IndexError):
-        raise InputError(f"in_points must be a list of [u, v] pixel pairs, got {points!r}") from None
+    shape = f"in_points must be a list of [u, v] pixel pairs, got {_short(points)}"
+    if isinstance(points, (str, bytes, dict)) or not hasattr(points, "__iter__"):
+        raise InputError(shape)
+    out = []
+    for p in points:
+        if isinstance(p, (str, bytes, dict)) or not hasattr(p, "__len__") or len(p) != 2:
+            raise InputError(shape)
+        u, v = (finite_number("an in-point coordinate", c, lo=-1e6, hi=1e6) for c in p)
+        out.append((int(round(u)), int(round(v))))
     if not out:
         raise InputError("no in-points given: click at least one point on the object (scene.in_points=[[u,v]])")
     return out
+
+
+def _short(value: Any, n: int = 80) -> str:
+    text = repr(value)
+    return text if len(text) <= n else text[:n] + "..."
 
 
 def make_observation(**fields: Any) -> Observation:

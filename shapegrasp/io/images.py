@@ -14,13 +14,19 @@ import cv2
 import numpy as np
 
 from ..errors import InputError
+from ..input_checks import check_depth_dtype, check_depth_values
 
 IMAGE_SUFFIXES = {".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff"}
 ARRAY_SUFFIXES = {".npy", ".npz"}
 
 
-def _existing(path: str | Path, what: str) -> Path:
+def existing_file(path: str | Path, what: str) -> Path:
+    """``path`` as a Path when it names a regular file; InputError saying what it is otherwise."""
     p = Path(path).expanduser()
+    if p.is_dir():
+        raise InputError(f"{what} path {p} is a directory; give the {what} image file in it")
+    if p.exists() and not p.is_file():
+        raise InputError(f"{what} path {p} is not a regular file (a device, pipe or socket); give an image file")
     if not p.is_file():
         raise InputError(f"{what} file not found: {p}")
     return p
@@ -55,7 +61,7 @@ def _load_image(p: Path, what: str) -> np.ndarray:
 
 def _load_any(path: str | Path, what: str, npz_keys: tuple[str, ...]) -> tuple[Path, np.ndarray, bool]:
     """(path, array, came_from_image_file)."""
-    p = _existing(path, what)
+    p = existing_file(path, what)
     suffix = p.suffix.lower()
     if suffix in ARRAY_SUFFIXES:
         return p, _load_array(p, what, npz_keys), False
@@ -114,14 +120,14 @@ def read_depth(path: str | Path, depth_scale: float | None = None) -> tuple[np.n
     if arr.ndim != 2:
         raise InputError(f"depth file {p} must be a single-channel H x W image, got shape {arr.shape}"
                          + (" (a colour PNG? save depth as 16-bit grey PNG or .npy)" if arr.ndim == 3 else ""))
-    if arr.dtype.kind not in "iuf":
-        raise InputError(f"depth file {p} has non-numeric dtype {arr.dtype}")
+    check_depth_dtype(arr.dtype, f"depth file {p}")
     scale = default_depth_scale(arr.dtype) if depth_scale is None else float(depth_scale)
     if not np.isfinite(scale) or scale <= 0:
         raise InputError(f"depth_scale must be a positive number of metres per unit, got {depth_scale!r}")
     with np.errstate(invalid="ignore", over="ignore"):
         depth = arr.astype(np.float64) * scale
         depth[~np.isfinite(depth) | (depth <= 0)] = np.nan
+    check_depth_values(depth, scale, f"depth file {p}")
     return depth.astype(np.float32), scale
 
 

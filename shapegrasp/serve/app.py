@@ -27,6 +27,7 @@ from .grasp_job import build_job
 from .http_errors import ServiceError, cli_line, error_body, status_for
 from .pool import WorkerPool
 from .redaction import env_secret_values, scrub_json
+from .request_options import RequestOptions
 from .run_dirs import RunDirs
 from .settings import ServiceSettings
 
@@ -41,10 +42,13 @@ def _json(status: int, body: dict[str, Any], headers: dict[str, str] | None = No
     return JSONResponse(scrub_json(body, env_secret_values()), status_code=status, headers=headers)
 
 
-def create_app(settings: ServiceSettings | None = None) -> FastAPI:
-    """The ASGI app; the worker pool starts with the app's lifespan (uvicorn's startup)."""
+def create_app(settings: ServiceSettings | None = None, options: RequestOptions | None = None) -> FastAPI:
+    """The ASGI app; the worker pool starts with the app's lifespan (uvicorn's startup).
+    ``options``: the per-request allowlist (built from the operator's config when not given;
+    a ConfigError names a bad ``--override`` or ``--allow-option``)."""
     settings = settings or ServiceSettings()
-    run_dirs = RunDirs(settings.output_root)
+    allowlist = options or request_options_for(settings)
+    run_dirs = RunDirs(settings.output_root, settings.retention)
     pool = WorkerPool(settings)
 
     @asynccontextmanager
@@ -55,12 +59,13 @@ def create_app(settings: ServiceSettings | None = None) -> FastAPI:
             yield
         finally:
             await pool.close()
+            run_dirs.close()
 
     app = FastAPI(title="ShapeGrasp grasp service", description=DESCRIPTION, version="1", lifespan=lifespan,
                   docs_url=None, redoc_url=None)
     _self_hosted_docs(app)
-    app.add_middleware(BodySizeLimit, max_bytes=settings.max_request_bytes)
-    app.state.pool, app.state.settings, app.state.run_dirs = pool, settings, run_dirs
+    app.add_middleware(BodySizeLimit, max_bytes=settings.max_request_bytes, timeout_s=settings.body_timeout_s)
+    app.state.pool, app.state.settings, app.state.run_dirs, app.state.options = pool, settings, run_dirs, allowlist
 
     @app.exception_handler(RequestValidationError)
     async def _form_problem(request: Request, exc: RequestValidationError) -> JSONResponse:
@@ -84,12 +89,16 @@ def create_app(settings: ServiceSettings | None = None) -> FastAPI:
     async def _root() -> RedirectResponse:
         return RedirectResponse("/docs")
 
-    @app.get("/health", summary="Liveness and the workers' state")
+    @app.get("/health", summary="Liveness, the workers' and the disk's state, the per-request options")
     async def health() -> dict[str, Any]:
         info = pool.describe()
+        disk = await asyncio.to_thread(run_dirs.describe)
         status = "ok" if info["ready"] == info["workers"] else ("starting" if info["ready"] == 0 else "degraded")
-        return {"status": status, **info, "max_request_mb": settings.max_request_mb,
-                "max_pixels": settings.max_pixels, "request_timeout_s": settings.request_timeout_s}
+        if status == "ok" and not disk["ok"]:
+            status = "degraded"
+        return {"status": status, **info, "disk": disk, "options": allowlist.describe(),
+                "max_request_mb": settings.max_request_mb, "max_pixels": settings.max_pixels,
+                "request_timeout_s": settings.request_timeout_s}
 
     @app.post("/grasp", summary="Plan a grasp on one RGB-D frame",
               responses={400: {"description": "bad field or override"}, 413: {"description": "too large"},
@@ -108,8 +117,11 @@ def create_app(settings: ServiceSettings | None = None) -> FastAPI:
                                                   "optional depth_scale, camera_to_world")] = None,
         camera_json: Annotated[str | None, Form(description="the camera JSON as text (instead of the file)")] = None,
         object_attributes: Annotated[str | None, Form(description="JSON list or comma-separated, e.g. hot")] = None,
-        overrides: Annotated[str | None, Form(description="JSON list of Hydra overrides, e.g. "
-                                              "[\"decomp=2d\"]; see the README for what a request may set")] = None,
+        options: Annotated[str | None, Form(description="per-request options, a JSON object such as "
+                                            "{\"decomp\": \"2d\", \"selector.omega\": 5}; GET /health lists "
+                                            "what this service allows")] = None,
+        overrides: Annotated[str | None, Form(description="refused: a request sets no Hydra overrides "
+                                              "(use options)")] = None,
         camera_to_base: Annotated[str | None, Form(description="4x4 row-major pose of the camera in the "
                                                    "robot base frame (JSON); adds grasp_pose.base")] = None,
         camera_frame_id: Annotated[str | None, Form(description="frame_id of the camera pose")] = None,
@@ -120,14 +132,24 @@ def create_app(settings: ServiceSettings | None = None) -> FastAPI:
                                                 "segmenting)")] = None,
         confidence: Annotated[UploadFile | None, File(description="optional depth-confidence map")] = None,
     ) -> JSONResponse:
-        request_id, staging = run_dirs.new()
+        try:
+            request_id, staging = await asyncio.to_thread(run_dirs.new)
+        except ServiceError as exc:
+            return _json(exc.status, exc.body(), exc.headers)
         fields = dict(in_points=in_points, object=object, task=task, camera_json=camera_json,
-                      object_attributes=object_attributes, overrides=overrides, camera_to_base=camera_to_base,
+                      object_attributes=object_attributes, options=options, overrides=overrides,
+                      camera_to_base=camera_to_base,
                       camera_frame_id=camera_frame_id, base_frame_id=base_frame_id, stamp_s=stamp_s,
                       pictures=pictures)
         files = {"rgb": rgb, "depth": depth, "camera": camera, "mask": mask, "confidence": confidence}
         try:
-            job = await asyncio.to_thread(build_job, fields, files, staging, settings)
+            job = await asyncio.to_thread(build_job, fields, files, staging, settings, allowlist)
+        except OSError as exc:  # saving the uploads: a full disk is the server's problem (503)
+            await asyncio.to_thread(run_dirs.discard, staging)
+            failure = run_dirs.disk_failure(exc)
+            if not isinstance(failure, ServiceError):
+                raise
+            return _json(failure.status, failure.body(request_id=request_id), failure.headers)
         except ServiceError as exc:
             await asyncio.to_thread(run_dirs.discard, staging)
             return _json(exc.status, exc.body(request_id=request_id), exc.headers)
@@ -137,25 +159,49 @@ def create_app(settings: ServiceSettings | None = None) -> FastAPI:
         try:
             answer = await pool.run(job, request_id)
         except ServiceError as exc:
-            final = await asyncio.to_thread(run_dirs.publish, request_id, staging, error=exc.body(),
-                                            keep_inputs=settings.keep_inputs)
-            return _json(exc.status, exc.body(request_id=request_id, run_dir=str(final)), exc.headers)
+            return await _published(exc.status, exc.body(), request_id, staging, exc.headers)
         if not answer["ok"]:
             status = 500 if answer["internal"] else status_for(answer["types"])
             line = cli_line(answer["message"], answer["type"], answer["stage"], internal=answer["internal"])
             body = error_body(status, answer["message"], answer["type"], answer["stage"], line=line)
+            if answer.get("disk_full"):
+                run_dirs.note_disk_full(answer["message"])
+                await asyncio.to_thread(run_dirs.discard, staging)
+                full = error_body(503, f"the server cannot write its run dir ({answer['message']}): the operator "
+                                  "must free disk space; retry later or on another instance", "DiskFull")
+                return _json(503, {**full, "request_id": request_id}, {"Retry-After": "30"})
             record = {**body, "traceback": answer.get("traceback")} if answer.get("traceback") else body
-            final = await asyncio.to_thread(run_dirs.publish, request_id, staging, error=record,
-                                            keep_inputs=settings.keep_inputs)
-            return _json(status, {**body, "request_id": request_id, "run_dir": str(final)})
-        final = await asyncio.to_thread(run_dirs.publish, request_id, staging, keep_inputs=settings.keep_inputs)
-        body = {**answer["result"], "request_id": request_id, "run_dir": str(final),
+            return await _published(status, body, request_id, staging, record=record)
+        try:
+            final = await asyncio.to_thread(run_dirs.publish, request_id, staging, keep_inputs=settings.keep_inputs)
+        except ServiceError as exc:
+            return _json(exc.status, exc.body(request_id=request_id), exc.headers)
+        body = {**answer["result"], "request_id": request_id, "run_dir": run_dirs.relative(final),
                 "service": {"worker_pid": answer["pid"], "worker_s": answer["worker_s"]}}
         if pictures:
             body["pictures"] = await asyncio.to_thread(_pictures, final)
         return _json(200, body)
 
+    async def _published(status: int, body: dict[str, Any], request_id: str, staging: Path,
+                         headers: dict[str, str] | None = None, record: dict[str, Any] | None = None) -> JSONResponse:
+        """An error answer whose run dir (with error.json) is published; a disk that refuses: 503."""
+        try:
+            final = await asyncio.to_thread(run_dirs.publish, request_id, staging, error=record or body,
+                                            keep_inputs=settings.keep_inputs)
+        except ServiceError as exc:
+            return _json(exc.status, exc.body(request_id=request_id), exc.headers)
+        return _json(status, {**body, "request_id": request_id, "run_dir": run_dirs.relative(final)}, headers)
+
     return app
+
+
+def request_options_for(settings: ServiceSettings) -> RequestOptions:
+    """The allowlist for the operator's config (composed here once, as each worker will)."""
+    from ..api import compose_config
+    from ..conf_dir import CONF_DIR
+    from .worker import SCENE
+
+    return RequestOptions.for_config(settings.option_keys, compose_config([SCENE, *settings.overrides]), CONF_DIR)
 
 
 def _pictures(run_dir: Path) -> dict[str, str]:

@@ -14,9 +14,11 @@ from .request_checks import (
     attributes_field,
     camera_to_base_field,
     json_field,
-    parse_overrides,
+    overrides_field,
+    stamp_field,
     text_field,
 )
+from .request_options import RequestOptions
 from .settings import ServiceSettings
 from .uploads import save_json, save_upload
 
@@ -32,8 +34,8 @@ def _in_points(text: str | None) -> list[list[int]]:
         raise ServiceError(400, f"at most {MAX_IN_POINTS} in-points, got {len(raw)}", type_="InputError")
     try:
         return [list(p) for p in parse_in_points(raw if raw is not None else [])]
-    except InputError as exc:
-        raise ServiceError(422, str(exc), type_="InputError") from None
+    except InputError as exc:  # a malformed field (an in-point off the object is the worker's 422)
+        raise ServiceError(400, str(exc), type_="InputError") from None
 
 
 def _check_said(said: dict[str, str]) -> None:
@@ -48,17 +50,18 @@ def _check_said(said: dict[str, str]) -> None:
 
 
 def build_job(fields: dict[str, Any], files: dict[str, Any], staging: Path,
-              settings: ServiceSettings) -> dict[str, Any]:
+              settings: ServiceSettings, options: RequestOptions) -> dict[str, Any]:
     """The worker's job for one request (see :func:`shapegrasp.serve.worker.handle`)."""
+    overrides_field(fields.get("overrides"))
     said = {k: text_field(k, fields.get(k)) for k in ("object", "task")}
     _check_said(said)
     attributes = attributes_field(fields.get("object_attributes"))
-    overrides = parse_overrides(fields.get("overrides"))
+    choices, values = options.parse(fields.get("options"))
     in_points = _in_points(fields.get("in_points"))
     frames = {"camera_to_base": camera_to_base_field(fields.get("camera_to_base")),
               "camera_frame_id": text_field("camera_frame_id", fields.get("camera_frame_id")) or None,
               "base_frame_id": text_field("base_frame_id", fields.get("base_frame_id")) or None,
-              "stamp_s": fields.get("stamp_s")}
+              "stamp_s": stamp_field(fields.get("stamp_s"))}
     inputs = staging / "inputs"
     paths: dict[str, str] = {}
     for name in ("rgb", "depth", "mask", "confidence"):
@@ -75,9 +78,10 @@ def build_job(fields: dict[str, Any], files: dict[str, Any], staging: Path,
                            "'camera' or the field 'camera_json'", type_="InputError")
     job = {"run_dir": str(staging), **paths, "in_points": in_points, **said,
            "object_attributes": attributes,
-           "overrides": [*settings.overrides, *overrides], "pictures": bool(fields.get("pictures")),
+           "choices": choices, "values": values, "pictures": bool(fields.get("pictures")),
            "frames": {k: v for k, v in frames.items() if v is not None}}
-    record = {k: v for k, v in job.items() if k not in ("run_dir", "overrides")}
-    record.update({k: Path(v).name for k, v in paths.items()}, request_overrides=overrides)
+    record = {k: v for k, v in job.items() if k not in ("run_dir", "choices", "values")}
+    record.update({k: Path(v).name for k, v in paths.items()},
+                  options={**{c.lstrip("+").split("=", 1)[0]: c.split("=", 1)[1] for c in choices}, **values})
     write_json_atomic(staging / "request.json", record)
     return job

@@ -64,7 +64,7 @@ class WorkerPool:
     def _new_executor(self) -> ProcessPoolExecutor:
         return ProcessPoolExecutor(max_workers=1, mp_context=multiprocessing.get_context("spawn"),
                                    initializer=worker.init_worker,
-                                   initargs=(list(self.settings.overrides), self.settings.warmup))
+                                   initargs=(list(self.settings.overrides), self.settings.warmup, os.getpid()))
 
     def _start_blocking(self, slot: WorkerSlot) -> None:
         """Start (or restart) a slot's process and wait for its warm-up (in a thread)."""
@@ -77,7 +77,7 @@ class WorkerPool:
         except BaseException:
             executor.shutdown(wait=False, cancel_futures=True)
             raise
-        slot.executor, slot.pid, slot.warm_configs = executor, int(info["pid"]), {tuple(self.settings.overrides)}
+        slot.executor, slot.pid, slot.warm_configs = executor, int(info["pid"]), {()}
         log.info("worker %d ready (pid %d, warm-up %.1f s)", slot.index, slot.pid, info["warm_s"])
 
     async def start(self) -> None:
@@ -182,7 +182,7 @@ class WorkerPool:
     def _release(self, slot: WorkerSlot, job: dict[str, Any]) -> None:
         """A job ended normally: the slot goes back to the free queue (or is recycled)."""
         slot.served += 1
-        slot.warm_configs.add(tuple(job["overrides"]))
+        slot.warm_configs.add(tuple(job.get("choices", ())))
         if self.settings.recycle_after and slot.served % self.settings.recycle_after == 0:
             self._retire(slot)
         else:

@@ -49,7 +49,7 @@ class ServiceProcess:
                  host: str = "127.0.0.1") -> None:
         self.host, self.port = host, free_port(host)
         self.url = f"http://{host}:{self.port}"
-        self.output_root = Path(output_root)
+        self.output_root = Path(output_root).resolve()
         self.output_root.mkdir(parents=True, exist_ok=True)
         self.log_path = self.output_root / "service.log"
         self.cmd = [sys.executable, "-m", "shapegrasp.serve", "--host", host, "--port", str(self.port),

@@ -8,7 +8,11 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from .request_options import DEFAULT_OPTIONS
+from .run_dirs import Retention
+
 ENV_PREFIX = "SHAPEGRASP_SERVE_"
+LIST_FIELDS = ("overrides", "allow_options")
 
 
 class ServiceSettings(BaseModel):
@@ -34,7 +38,29 @@ class ServiceSettings(BaseModel):
         "what a new worker does before taking requests: 'sample' also runs the bundled sample "
         "(with the offline LLM only; warms CoACD and the caches), 'imports' only imports and composes"))
     keep_inputs: bool = Field(True, description="keep the uploaded files in each run dir (inputs/)")
+    allow_options: list[str] = Field(default_factory=list, description=(
+        "per-request options allowed beyond the default list (a config group such as planner, or a plugin "
+        "parameter such as planner.top_quantile); never paths, plugins, LLM or hydra settings"))
+    keep_runs: int = Field(1000, ge=0, description="run dirs kept (the oldest go first; 0: no limit)")
+    keep_days: float = Field(7.0, ge=0, description="run dirs older than this many days go (0: no limit)")
+    keep_mb: float = Field(2048.0, ge=0, description="run dirs kept within this many MiB together (0: no limit)")
+    min_free_mb: float = Field(256.0, ge=0, description=(
+        "below this much free disk (MiB) under the output root, new requests get 503 and /health says degraded"))
+    header_timeout_s: float = Field(10.0, gt=0, description=(
+        "a connection whose request line and headers are not in after this long is closed"))
+    body_timeout_s: float = Field(30.0, gt=0, description=(
+        "a request body still arriving after this long (or silent for a third of it) gets 408"))
     log_level: str = Field("info", description="uvicorn's log level")
+
+    @property
+    def retention(self) -> Retention:
+        return Retention(keep_runs=self.keep_runs, keep_days=self.keep_days, keep_mb=self.keep_mb,
+                         min_free_mb=self.min_free_mb)
+
+    @property
+    def option_keys(self) -> list[str]:
+        """The per-request options: the default list plus the operator's."""
+        return list(dict.fromkeys([*DEFAULT_OPTIONS, *self.allow_options]))
 
     @property
     def max_request_bytes(self) -> int:
@@ -48,6 +74,6 @@ class ServiceSettings(BaseModel):
             value = os.environ.get(ENV_PREFIX + name.upper())
             if value is None:
                 continue
-            raw[name] = [v for v in value.split(";") if v.strip()] if name == "overrides" else value
+            raw[name] = [v for v in value.split(";") if v.strip()] if name in LIST_FIELDS else value
         raw.update({k: v for k, v in given.items() if v is not None})
         return cls(**raw)

@@ -11,6 +11,7 @@ the request: it returns ``{"ok": False, ...}`` with the CLI's one-line message.
 from __future__ import annotations
 
 import copy
+import errno
 import os
 import signal
 import tempfile
@@ -21,17 +22,40 @@ from pathlib import Path
 from typing import Any
 
 _STATE: dict[str, Any] = {}
+DISK_ERRNOS = (errno.ENOSPC, errno.EDQUOT, errno.EROFS)
 SCENE = "scene=rgbd"
+FIXED_SECTIONS = ("llm", "plugins", "components", "pipeline", "scene.plugin", "executor", "cache_dir")
+PARENT_POLL_S = 0.25
 HEAVY_MODULES = ("cv2", "numpy", "scipy.spatial", "shapely", "trimesh", "coacd", "open3d")
 
 
-def init_worker(base_overrides: list[str], warmup: str) -> None:
-    """Process initializer: remember the operator's overrides; Ctrl-C goes to the server only."""
+def init_worker(base_overrides: list[str], warmup: str, parent_pid: int | None = None) -> None:
+    """Process initializer: remember the operator's overrides; Ctrl-C goes to the server only;
+    the worker exits when the server process is gone (also after its kill -9)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     _STATE.update(base=list(base_overrides), warmup=warmup, components=None)
+    if parent_pid:
+        follow_parent(parent_pid)
     import multiprocessing.util
 
     multiprocessing.util.Finalize(None, _close_components, exitpriority=10)
+
+
+def follow_parent(parent_pid: int, every_s: float = PARENT_POLL_S) -> None:
+    """Exit this process soon after ``parent_pid`` dies: the kernel re-parents an orphan, so
+    ``getppid`` changes. A thread polls it (``PR_SET_PDEATHSIG`` would fire when the server's
+    *thread* that started this worker ends, which happens in normal operation). The managed
+    llama.cpp server a worker may run has PDEATHSIG on this worker, so it goes too."""
+    import threading
+
+    def watch() -> None:
+        while os.getppid() == parent_pid:
+            time.sleep(every_s)
+        os._exit(70)  # EX_SOFTWARE: no clean-up is possible without the server
+
+    if os.getppid() != parent_pid:
+        os._exit(70)
+    threading.Thread(target=watch, name="follow-parent", daemon=True).start()
 
 
 def _components() -> Any:
@@ -95,7 +119,7 @@ def warm_up() -> dict[str, Any]:
         with tempfile.TemporaryDirectory(prefix="shapegrasp-warmup-") as tmp:
             job = {"rgb": str(folder / "rgb.png"), "depth": str(folder / "depth.png"),
                    "camera": str(folder / "camera.json"), "in_points": request["in_points"],
-                   "object": request["object"], "task": request["task"], "overrides": list(base),
+                   "object": request["object"], "task": request["task"], "choices": [], "values": {},
                    "pictures": False, "run_dir": tmp}
             answer = handle(job)
             if not answer["ok"]:
@@ -105,8 +129,13 @@ def warm_up() -> dict[str, Any]:
 
 
 def request_config(job: dict[str, Any]) -> Any:
-    """The composed config (cached) copied and filled with this request's files and fields."""
-    cfg = copy.deepcopy(composed(tuple(job["overrides"])))
+    """The operator's config with this request's allowed choices (composed once per choice
+    tuple, then copied), its parameter values and its files and fields."""
+    base = tuple(_STATE.get("base", ()))
+    cfg = copy.deepcopy(composed((*base, *job.get("choices", ()))))
+    check_fixed_sections(cfg, composed(base), job.get("choices", ()))
+    for key, value in (job.get("values") or {}).items():
+        set_option(cfg, key, value)
     scene = cfg.scene
     scene.rgb, scene.depth, scene.camera = job["rgb"], job["depth"], job["camera"]
     scene.in_points = job["in_points"]
@@ -123,12 +152,45 @@ def request_config(job: dict[str, Any]) -> Any:
     return cfg
 
 
+def check_fixed_sections(cfg: Any, base: Any, choices: Any) -> None:
+    """A request's choices never change what the operator fixed (the LLM, the plugins loaded,
+    the scene reader, the executor): a ConfigError naming the section otherwise."""
+    from omegaconf import OmegaConf
+
+    from ..errors import ConfigError
+
+    for section in FIXED_SECTIONS:
+        a, b = OmegaConf.select(cfg, section), OmegaConf.select(base, section)
+        same = (OmegaConf.to_container(a, resolve=False) if OmegaConf.is_config(a) else a) == \
+               (OmegaConf.to_container(b, resolve=False) if OmegaConf.is_config(b) else b)
+        if not same:
+            raise ConfigError(f"options {', '.join(choices)} would change '{section}', which only the operator "
+                              f"sets (python -m shapegrasp.serve --override ...)")
+
+
+def set_option(cfg: Any, key: str, value: Any) -> None:
+    """Set one allowed parameter on the request's copy; ConfigError when this configuration has
+    no such key (e.g. ``selector.omega`` with a selector that has no omega)."""
+    from omegaconf import OmegaConf
+
+    from ..errors import ConfigError
+
+    parent, _, leaf = key.rpartition(".")
+    node = OmegaConf.select(cfg, parent) if parent else cfg
+    if node is None or not OmegaConf.is_dict(node) or leaf not in node:
+        raise ConfigError(f"option {key} does not apply to this request's configuration "
+                          f"(the chosen {parent or 'config'} has no '{leaf}')")
+    node[leaf] = value
+
+
 def handle(job: dict[str, Any]) -> dict[str, Any]:
     """Run one request into ``job["run_dir"]``; the result or a one-line error, secrets scrubbed."""
     from omegaconf import OmegaConf
 
     from ..api import run_pipeline
     from ..errors import ShapeGraspError
+    from ..atomic_io import write_json_atomic
+    from .public_paths import public_paths
     from .redaction import env_secret_values, scrub_json, scrub_text
 
     run_dir = Path(job["run_dir"])
@@ -141,22 +203,35 @@ def handle(job: dict[str, Any]) -> dict[str, Any]:
         run_dir.mkdir(parents=True, exist_ok=True)
         (run_dir / "config.yaml").write_text(scrub_text(OmegaConf.to_yaml(cfg), secrets), encoding="utf-8")
         out = run_pipeline(cfg, run_dir, write_pictures=bool(job.get("pictures")), components=_components())
-        result = scrub_json(out.result, secrets)
+        result = public_paths(scrub_json(out.result, secrets), run_dir)
+        if (run_dir / "result.json").is_file():  # the run dir moves when published: its paths too
+            write_json_atomic(run_dir / "result.json", result)
         return {"ok": True, "result": result, "worker_s": round(time.perf_counter() - t0, 4),
                 "pid": os.getpid()}
     except ShapeGraspError as exc:
-        return _failure(exc, secrets, internal=False, inputs=run_dir / "inputs", t0=t0)
+        return _failure(exc, secrets, internal=False, run_dir=run_dir, t0=t0)
+    except OSError as exc:
+        if exc.errno in DISK_ERRNOS:  # the server's disk, not the request: 503, health says degraded
+            return {**_failure(exc, secrets, internal=False, run_dir=run_dir, t0=t0), "disk_full": True}
+        return _internal(exc, secrets, run_dir, t0)
     except Exception as exc:  # noqa: BLE001 - one readable line naming the stage, traceback to the log
-        tb = scrub_text(traceback.format_exc(), secrets)
-        print(f"[shapegrasp.serve worker {os.getpid()}] internal error:\n{tb}", flush=True)
-        return {**_failure(exc, secrets, internal=True, inputs=run_dir / "inputs", t0=t0), "traceback": tb}
+        return _internal(exc, secrets, run_dir, t0)
 
 
-def _failure(exc: BaseException, secrets: list[str], *, internal: bool, inputs: Path, t0: float) -> dict[str, Any]:
+def _internal(exc: BaseException, secrets: list[str], run_dir: Path, t0: float) -> dict[str, Any]:
+    from .redaction import scrub_text
+
+    tb = scrub_text(traceback.format_exc(), secrets)
+    print(f"[shapegrasp.serve worker {os.getpid()}] internal error:\n{tb}", flush=True)
+    return {**_failure(exc, secrets, internal=True, run_dir=run_dir, t0=t0), "traceback": tb}
+
+
+def _failure(exc: BaseException, secrets: list[str], *, internal: bool, run_dir: Path, t0: float) -> dict[str, Any]:
+    from .public_paths import public_text
     from .redaction import scrub_text
 
     # the files are the request's uploads: name them as uploaded, not by their path on the server
-    message = scrub_text(str(exc), secrets).replace(f"{inputs}{os.sep}", "")
+    message = public_text(scrub_text(str(exc), secrets), run_dir, uploads_by_name=True)
     return {"ok": False, "internal": internal, "type": type(exc).__name__,
             "types": [c.__name__ for c in type(exc).__mro__], "message": message,
             "stage": getattr(exc, "stage_slot", None), "worker_s": round(time.perf_counter() - t0, 4),

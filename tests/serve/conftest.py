@@ -20,7 +20,8 @@ def service(tmp_path_factory):
         args=["--max-request-mb", str(LIMIT_MB), "--max-pixels", str(MAX_PIXELS), "--request-timeout-s", "120",
               "--warmup", "sample", "--log-level", "warning",
               "--override", f"plugins.paths=[{HERE / 'plugins'}]",
-              "--override", "plugins.modules=[service_test_segmenters]"])
+              "--override", "plugins.modules=[service_test_segmenters]",
+              "--allow-option", "segmenter.plugin"])  # the test segmenters, chosen per request
     svc.start()
     try:
         yield svc

@@ -12,42 +12,93 @@ from shapegrasp.serve.http_errors import ServiceError, cli_line, status_for
 from shapegrasp.serve.request_checks import (
     attributes_field,
     camera_to_base_field,
-    parse_overrides,
+    overrides_field,
+    stamp_field,
     text_field,
 )
 from shapegrasp.serve.uploads import image_size, save_upload, sniff_suffix
 
 
-@pytest.mark.parametrize("ok", ["decomp=2d", "selector.omega=5", "llm=gpt4", "+experiment=paper_2d_only",
-                                "scene.depth_scale=0.001", "planner.fallback_to_next=false", "robot.grasp_margin_cm=2",
-                                "llm.max_tokens=100", "frames.base_frame_id=base"])
-def test_stage_choices_and_parameters_are_accepted(ok):
-    assert parse_overrides(f'["{ok}"]') == [ok]
+@pytest.fixture(scope="module")
+def allowlist():
+    from shapegrasp.api import compose_config
+    from shapegrasp.conf_dir import CONF_DIR
+    from shapegrasp.serve.request_options import DEFAULT_OPTIONS, RequestOptions
+
+    return RequestOptions.for_config([*DEFAULT_OPTIONS, "planner", "segmenter.plugin"],
+                                     compose_config(["scene=rgbd"]), CONF_DIR)
 
 
-@pytest.mark.parametrize("bad", ["hydra.job.chdir=true", "cache_dir=/", "plugins.paths=[/tmp]", "scene=sim",
-                                 "scene.rgb=/etc/passwd", "executor=jaco_sim", "debug=true", "~llm",
-                                 "segmenter.checkpoint=/x.pth", "llm.api_base=http://x", "llm.api_key_env=HOME",
-                                 "reasoner.prompts_dir=/", "llm.knowledge_file=/k.yaml", "seed=${oc.env:HOME}",
-                                 "llm.api_key=sk-abcdefgh", "+llm.extra=1", "garbage"])
-def test_what_reaches_outside_the_sandbox_is_refused(bad):
+def test_allowed_options_become_choices_from_known_names_and_typed_values(allowlist):
+    choices, values = allowlist.parse('{"decomp": "2d", "planner": "none", "selector.omega": 5, '
+                                      '"selector.alpha": 1, "planner.fallback_to_next": false, "seed": 3.0}')
+    assert choices == ["decomp=2d", "planner=none"]
+    assert values == {"selector.omega": 5, "selector.alpha": 1.0, "planner.fallback_to_next": False, "seed": 3}
+    assert isinstance(values["selector.alpha"], float) and isinstance(values["seed"], int)
+    assert allowlist.parse(None) == ([], {}) == allowlist.parse("  ")
+
+
+@pytest.mark.parametrize("text, says", [
+    ('{"llm": "gpt4"}', "is not one a request may set"),
+    ('{"hydra.run.dir": "/tmp"}', "is not one a request may set"),
+    ('{"experiment": "../../x"}', "is not one a request may set"),
+    ('{"decomp": "../../etc/passwd"}', "expected one of"),
+    ('{"decomp": ["2d"]}', "expected one of"),
+    ('{"selector.omega": true}', "expected an integer"),
+    ('{"selector.omega": 2.5}', "expected an integer"),
+    ('{"selector.alpha": NaN}', "finite numbers only"),
+    ('{"selector.alpha": Infinity}', "finite numbers only"),
+    ('{"selector.alpha": 1e400}', "out of range"),
+    ('{"planner.fallback_to_next": "yes"}', "true or false"),
+    ('{"segmenter.plugin": "../x"}', "expected a name"),
+    ('{"segmenter.plugin": "${oc.env:HOME}"}', "expected a name"),
+    ('["decomp=2d"]', "JSON object"),
+    ('decomp=2d', "JSON object"),
+])
+def test_options_outside_the_allowlist_or_of_the_wrong_kind_are_refused(allowlist, text, says):
     with pytest.raises(ServiceError) as info:
-        parse_overrides(f'["{bad}"]')
-    assert info.value.status == 400
-    assert "sk-abcdefgh" not in info.value.message
+        allowlist.parse(text)
+    assert info.value.status == 400 and says in info.value.message
+    assert "\n" not in info.value.message
 
 
-def test_overrides_must_be_a_json_list_of_strings():
-    for text in ("decomp=2d", '{"a": 1}', "[1, 2]"):
-        with pytest.raises(ServiceError, match="JSON list"):
-            parse_overrides(text)
-    assert parse_overrides(None) == [] and parse_overrides(" ") == []
+@pytest.mark.parametrize("key", ["llm.model", "llm", "plugins.paths", "hydra.run.dir", "scene.rgb", "executor",
+                                 "reasoner.prompts_dir", "llm.api_key_env", "segmenter.checkpoint", "cache_dir",
+                                 "frames.camera_to_base", "selector.nonexistent", "Decomp", "decomposer",
+                                 "schema"])
+def test_the_operator_cannot_allow_what_reaches_outside_a_requests_data(key):
+    from shapegrasp.api import compose_config
+    from shapegrasp.conf_dir import CONF_DIR
+    from shapegrasp.errors import ConfigError
+    from shapegrasp.serve.request_options import build_specs
+
+    with pytest.raises(ConfigError, match="--allow-option"):
+        build_specs([key], compose_config(["scene=rgbd"]), CONF_DIR)
+
+
+def test_the_old_overrides_field_is_refused_with_a_pointer_to_options():
+    overrides_field(None)
+    with pytest.raises(ServiceError, match="options"):
+        overrides_field('["+experiment=../../x"]')
+
+
+@pytest.mark.parametrize("value, ok", [(None, True), (0.0, True), (1.7e9, True), (float("nan"), False),
+                                       (float("inf"), False), (-1.0, False), (1e300, False)])
+def test_stamps_are_finite_ros_seconds(value, ok):
+    if ok:
+        assert stamp_field(value) == value
+    else:
+        with pytest.raises(ServiceError, match="stamp_s"):
+            stamp_field(value)
 
 
 def test_text_fields_refuse_interpolation():
     assert text_field("task", "  hand   over ") == "hand over"
     with pytest.raises(ServiceError, match="not accepted"):
         text_field("object", "${oc.env:OPENAI_API_KEY}")
+    for bad in ("mug\x00", "\x1b[31mmug", "mug\u202e"):
+        with pytest.raises(ServiceError, match="control character"):
+            text_field("object", bad)
     assert attributes_field('["hot", "full"]') == ["hot", "full"] == attributes_field("hot, full")
 
 

@@ -47,13 +47,14 @@ def test_health_and_docs(service):
     form = httpx.get(f"{service.url}/openapi.json").json()["paths"]["/grasp"]["post"]
     schema_ref = form["requestBody"]["content"]["multipart/form-data"]["schema"]["$ref"].split("/")[-1]
     fields = httpx.get(f"{service.url}/openapi.json").json()["components"]["schemas"][schema_ref]["properties"]
-    assert {"rgb", "depth", "camera", "in_points", "object", "task", "overrides", "camera_to_base"} <= set(fields)
+    assert {"rgb", "depth", "camera", "in_points", "object", "task", "options", "camera_to_base"} <= set(fields)
 
 
 def test_the_sample_answers_result_json_with_robot_poses(service, client):
     res = client.grasp(**sample_request(camera_to_base=T_BASE_CAMERA))
-    run_dir = Path(res["run_dir"])
-    assert run_dir.parent.parent == service.output_root.resolve()
+    assert not Path(res["run_dir"]).is_absolute()  # answers name no server path
+    run_dir = service.output_root / res["run_dir"]
+    assert run_dir.parent.parent == service.output_root
     on_disk = json.loads((run_dir / "result.json").read_text())
     assert {k: res[k] for k in on_disk} == on_disk  # the same contract as result.json
     assert res["selected"]["label"] == "handle"
@@ -86,7 +87,7 @@ def test_the_client_sends_arrays_as_well_as_files(client):
 
 
 def test_pictures_come_on_request_as_png(client):
-    res = client.grasp(**sample_request(pictures=True, overrides=["decomp=2d"]))
+    res = client.grasp(**sample_request(pictures=True, options={"decomp": "2d"}))
     assert res["decomposition"]["source"] == "2d"
     assert {"mask.png", "overlay.png"} <= set(res["pictures"])
     img = cv2.imdecode(np.frombuffer(base64.b64decode(res["pictures"]["overlay.png"]), np.uint8), cv2.IMREAD_COLOR)
@@ -109,7 +110,7 @@ def test_concurrent_requests_never_share_a_run_dir(service, client):
     assert len({a["run_dir"] for a in answers.values()}) == len(tasks)
     for i, a in answers.items():
         assert a["task"] == tasks[i]
-        assert json.loads((Path(a["run_dir"]) / "result.json").read_text())["task"] == tasks[i]
+        assert json.loads((service.output_root / a["run_dir"] / "result.json").read_text())["task"] == tasks[i]
     assert not list((service.output_root / ".staging").iterdir())
 
 
@@ -145,7 +146,7 @@ def test_bad_uploads_get_the_clis_one_line_message(client, tmp_path):
     err = _expect_error(client, 422, depth=wrong_dtype)
     assert str(err) == f"error in stage 'scene': {_reader_message(tmp_path, 'depth', 'depth.npy', wrong_dtype)}"
 
-    small = cv2.imencode(".png", np.zeros((100, 120), np.uint16))[1].tobytes()
+    small = cv2.imencode(".png", np.full((100, 120), 600, np.uint16))[1].tobytes()
     err = _expect_error(client, 422, depth=small)
     assert "image size mismatch" in str(err)
 
@@ -178,28 +179,26 @@ def test_huge_images_and_bodies_are_refused_and_the_server_keeps_serving(service
     assert client.grasp(**sample_request())["selected"]["label"] == "handle"
 
 
-@pytest.mark.parametrize("override, says", [
-    ("hydra.run.dir=/tmp", "not accepted by the service"),
-    ("cache_dir=/", "not accepted by the service"),
-    ("plugins.modules=[os]", "not accepted by the service"),
-    ("scene=sample", "the frame is the request's upload"),
-    ("executor=jaco_sim", "no executor runs here"),
-    ("reasoner.prompts_dir=/etc", "names a file, folder"),
-    ("llm.api_base=http://example.invalid", "names a file, folder"),
-    ("llm.api_key_env=HOME", "names a file, folder"),
-    ("object=${oc.env:SHAPEGRASP_TEST_API_KEY}", "interpolations"),
-    ("+pictures=true", "only +experiment"),
-    ("llm=gtp4", "unknown llm option 'gtp4': choose one of"),
-    ("selector.omgea=5", "selector"),
+@pytest.mark.parametrize("options, says", [
+    ({"hydra.run.dir": "/tmp"}, "is not one a request may set"),
+    ({"plugins.modules": ["os"]}, "is not one a request may set"),
+    ({"llm": "gpt4"}, "is not one a request may set"),
+    ({"llm.api_base": "http://example.invalid"}, "is not one a request may set"),
+    ({"experiment": "../../../etc/x"}, "is not one a request may set"),
+    ({"decomp": "../2d"}, "expected one of 2d, 3d, both, heuristic"),
+    ({"selector.omega": "5"}, "expected an integer"),
+    ({"selector.omega": 1e300}, "out of range"),
+    ({"segmenter.plugin": "os.system"}, "expected a name"),
+    ({"decomp": "2d", "selector.omega": 5}, "does not apply"),
 ])
-def test_overrides_outside_the_sandbox_are_refused(client, override, says):
-    err = _expect_error(client, 400, overrides=[override])
+def test_options_outside_the_allowlist_are_refused(client, options, says):
+    err = _expect_error(client, 400, options=options)
     assert says in str(err)
 
 
 def test_secrets_never_come_back(service, client):
-    err = _expect_error(client, 400, overrides=[f"llm.api_key={FAKE_KEY}"])
-    assert "secrets" in str(err) and FAKE_KEY not in json.dumps(err.body)
+    err = _expect_error(client, 400, options={"llm.api_key": FAKE_KEY})
+    assert FAKE_KEY not in json.dumps(err.body)
     err = _expect_error(client, 400, object="${oc.env:SHAPEGRASP_TEST_API_KEY}")
     assert FAKE_KEY not in json.dumps(err.body)
     assert FAKE_KEY not in httpx.get(f"{service.url}/health").text
@@ -211,9 +210,9 @@ def test_an_empty_task_gets_the_clis_message(client):
 
 
 def test_an_internal_error_is_500_naming_the_stage(service, client):
-    err = _expect_error(client, 500, overrides=["segmenter.plugin=explode"])
+    err = _expect_error(client, 500, options={"segmenter.plugin": "explode"})
     assert str(err) == "internal error in stage 'segmenter': RuntimeError: the explode segmenter always fails"
-    record = json.loads((Path(err.body["run_dir"]) / "error.json").read_text())
+    record = json.loads((service.output_root / err.body["run_dir"] / "error.json").read_text())
     assert record["stage"] == "segmenter" and "Traceback" in record["traceback"]
     assert "traceback" not in err.body
 
@@ -223,7 +222,7 @@ def test_a_worker_killed_mid_request_is_replaced(service, client):
 
     def slow_request():
         try:
-            client.grasp(**sample_request(overrides=["segmenter.plugin=sleepy"]))
+            client.grasp(**sample_request(options={"segmenter.plugin": "sleepy"}))
         except GraspError as exc:
             outcome["error"] = exc
 

@@ -38,7 +38,7 @@ def test_recycling_timeout_and_stop(tmp_path):
             recycled = _ready_with_new_pid(svc, first)  # retired after 2 requests: not a failure
             assert svc.health()["replaced"] == 0 and recycled["restarts"] == 1
             with pytest.raises(GraspError) as info:
-                client.grasp(**sample_request(overrides=["segmenter.plugin=sleepy"]))
+                client.grasp(**sample_request(options={"segmenter.plugin": "sleepy"}))
             assert info.value.status == 504 and "ran longer than 4 s" in str(info.value)
             _ready_with_new_pid(svc, recycled["pid"])
             assert svc.health()["replaced"] == 1
