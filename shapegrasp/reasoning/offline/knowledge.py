@@ -80,7 +80,7 @@ class Knowledge:
     role_defaults: dict[str, dict[str, float]]
     hazard_caps: dict[str, dict[str, float]]
     part_terms: dict[str, list[str]] = field(default_factory=dict)  # part -> phrases naming it
-    language: dict[str, list[str]] = field(default_factory=dict)  # word lists of intent.py
+    language: dict[str, Any] = field(default_factory=dict)  # word lists of the task reader
     generic_parts: list[PartKnowledge] = field(default_factory=list)  # parts any object may have
     generic_default: list[str] = field(default_factory=list)  # those expected of an unknown object
 
@@ -173,7 +173,8 @@ def load_knowledge(path: str | None = None) -> Knowledge:
                              task_phrases={k: list(v) for k, v in (c.get("task_phrases") or {}).items()},
                              drink=bool(c.get("drink", False))))
     generic = raw.get("generic_parts") or {}
-    language = {k: list(v or []) for k, v in (raw.get("language") or {}).items()}
+    language = {k: (dict(v) if isinstance(v, dict) else list(v or []))
+                for k, v in (raw.get("language") or {}).items()}
     # a receiver who will do any of the uses the task types name uses the object at once
     language["receiver_uses"] = list(dict.fromkeys(language.get("receiver_uses", [])
                                                    + list(raw["task_types"].get("use", []))))

@@ -481,6 +481,19 @@ part_terms:
   arm: [arms, temple, temples, earpiece, ear piece]
 
 language:
+  # the task reader's verb classes (shapegrasp/reasoning/task_reading): a few seed verbs per intent,
+  # before the task_types phrases; any other verb is placed through WordNet (a shared sense, or a
+  # sense within two hypernym steps of a seed's), else it is unknown
+  intent_verbs:
+    handover: [hand, hand over, give, pass, offer, deliver, present, bring, toss, slide, lend, hold out]
+    steady: [steady, stabilize, stabilise, brace, secure]
+    open: [open, uncover, uncap, uncork]
+    place: [put away, put back, put down, place, set down, store, stow, tidy, tidy away, shelve, hang up]
+    use: [use, utilize, employ, wield, operate]
+    pickup: [pick up, lift, raise, hold, grab, grasp, carry, take, move, fetch, get, hoist, collect, grip]
+    clean: [clean, wash, wipe, rinse, scrub, dry]
+  sharp_words: [sharp, razor sharp, pointy, pointed, serrated, jagged]
+  fragile_words: [fragile, delicate, breakable, brittle]
   hot: [hot, steaming, boiling, piping, scorching, simmering, scalding, burning, just off the stove,
         off the stove, came off the stove, off the heat, off the burner, fresh from the machine,
         mind the heat, careful it is hot, just been poured, just boiled, freshly brewed, warm]

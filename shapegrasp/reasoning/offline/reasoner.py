@@ -6,85 +6,70 @@ orientation, shape, colour as weak evidence, what touches what); the whole label
 chosen at once, so a part may take several nodes (pieces of one part) and a part may be
 missing (see ``part_assignment``). Unknown objects get geometric role names.
 
-Tasks: the task's type (use / hand over / pick up / clean, or a category's own) picks the
-category's suitability table (or role defaults); hazards, a hot object, a part wider than
-the gripper, and tiny parts lower the score.
+Tasks: the task reader (:mod:`shapegrasp.reasoning.task_reading`) reads the intent and the
+roles of the parts the wording names; the intent (or a category's own kind of task) picks the
+category's suitability table (or role defaults); hazards, a hot object, a part wider than the
+gripper, and tiny parts lower the score; what the wording says about parts decides over the
+defaults (``scoring``). A task the reader cannot place is scored as a pickup and says so.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
+from ..task_reading import PartVocabulary, TaskReader
+from .analysis import GEOMETRIC_ROLES, Analysis, geometric_labels
 from .conversation import ConversationFacts
-from .geometry import NodeGeometry, analyse
-from .intent import PartVocabulary, TaskIntent, parse_intent
-from .knowledge import Category, Knowledge, load_knowledge
+from .geometry import analyse
+from .knowledge import Knowledge, load_knowledge
 from .part_assignment import assign_each, assign_parts
+from .scoring import score
 
-GEOMETRIC_ROLES = {  # unknown objects: geometric role -> suitability per task type
-    "main body": {"use": 5, "handover": 7, "pickup": 8, "clean": 5},
-    "elongated handle-like part": {"use": 8, "handover": 6, "pickup": 7, "clean": 8},
-    "end part": {"use": 4, "handover": 5, "pickup": 5, "clean": 4},
-    "middle part": {"use": 5, "handover": 5, "pickup": 6, "clean": 5},
-    "small protrusion": {"use": 1, "handover": 1, "pickup": 1, "clean": 1},
-}
+__all__ = ["GEOMETRIC_ROLES", "Analysis", "analyse_conversation", "geometric_labels", "rescale", "task_reader"]
 
 
-@dataclass
-class Analysis:
-    """The offline reasoner's view of one conversation."""
-
-    facts: ConversationFacts
-    geoms: list[NodeGeometry]
-    category: Category | None
-    labels: dict[str, str] = field(default_factory=dict)
-    fit: dict[str, float] = field(default_factory=dict)  # node -> compatibility with its label
-    task_type: str = "pickup"
-    task_phrase: str | None = None
-    intent: TaskIntent | None = None
-    vocab: PartVocabulary | None = None
-    scores10: dict[str, float] = field(default_factory=dict)  # 0..10
-    reasons: dict[str, str] = field(default_factory=dict)
-    notes: list[str] = field(default_factory=list)
+_READERS: dict[int, tuple[Knowledge, TaskReader]] = {}
 
 
-def geometric_labels(geoms: list[NodeGeometry]) -> dict[str, str]:
-    """Role names from geometry alone, for objects the knowledge does not cover."""
-    out = {}
-    for g in geoms:
-        if g.size_rank == 0:
-            out[g.id] = "main body"
-        elif g.rel_area < 0.05:
-            out[g.id] = "small protrusion"
-        elif g.elongation >= 3.0:
-            out[g.id] = "elongated handle-like part"
-        elif g.endness > 0.6:
-            out[g.id] = "end part"
-        else:
-            out[g.id] = "middle part"
-    return out
+def task_reader(kb: Knowledge) -> TaskReader:
+    """The task reader for a knowledge file's part words and language lists (one per knowledge)."""
+    if id(kb) not in _READERS:
+        _READERS[id(kb)] = (kb, TaskReader(PartVocabulary(kb.part_terms), kb.language, kb.task_types))
+    return _READERS[id(kb)][1]
 
 
 def analyse_conversation(facts: ConversationFacts, knowledge: Knowledge | None = None) -> Analysis:
     """Parts and task scores (0..10) for the conversation's graph, object and task."""
-    from .scoring import score
-
     kb = knowledge or load_knowledge()
     geoms, _ = analyse(facts.nodes, facts.edges)
     cat = kb.category(facts.object_name)
-    a = Analysis(facts=facts, geoms=geoms, category=cat, vocab=PartVocabulary(kb.part_terms))
+    reader = task_reader(kb)
+    a = Analysis(facts=facts, geoms=geoms, category=cat, vocab=reader.vocab)
     ttype, phrase = kb.task_type(facts.task, cat)
-    a.intent = parse_intent(facts.task, a.vocab, kb.language, ttype)
+    a.intent = reader.read(facts.task)
+    a.decisions = list(a.intent.decisions)
     if cat is not None:
         a.labels, a.fit = assign_parts(geoms, cat.parts_for(facts.task))
     else:  # an object it does not know: the parts any object may have, and those the task names
         a.labels, a.fit = assign_each(geoms, kb.generic_parts_for(a.vocab.parts_in(facts.task)))
     if facts.earlier_labels:  # the chain's own stage-2 answer is what the scores must follow
         a.labels = {g.id: facts.earlier_labels.get(g.id, a.labels.get(g.id, "")) for g in geoms}
-    if ttype is None and a.intent.kind is None:
-        a.notes.append(f"task {facts.task!r} matches no known kind of task; treated as picking it up")
-    a.task_type, a.task_phrase = a.intent.kind or ttype or "pickup", phrase
+    a.task_type, a.task_phrase = _task_type(a.intent.kind, ttype, cat), phrase
+    if a.intent.kind is None and ttype is not None:
+        a.decisions.append(f"placed by the phrase '{phrase}' -> {ttype}")
+    elif a.intent.kind is None:
+        a.placed = False
+        a.task_type = "pickup"
+        a.notes.append(f"Task not placed: the reader found no intent in {facts.task!r}; "
+                       f"the parts are scored as for picking it up")
     score(a, kb)
     return a
+
+
+def _task_type(kind: str | None, ttype: str | None, cat) -> str | None:
+    """The reader's intent, except that a category's own kind of task (a phrase of its
+    ``task_phrases``: a light bulb's "install") wins over a plain use, pickup or clean."""
+    own = ttype is not None and cat is not None and ttype in cat.task_phrases
+    if kind in ("handover", "place", "open", "steady") or (kind is not None and not own):
+        return kind
+    return ttype or kind
 
 
 def rescale(a: Analysis, lo: float, hi: float) -> dict[str, float]:

@@ -1,5 +1,5 @@
 """Task scores (0..10) for a labelled graph: the category's or the roles' defaults, then what
-the task's wording says (intent.py) about which part the robot holds.
+the task's wording says (the task reader, ``shapegrasp.reasoning.task_reading``) about which part the robot holds.
 
 Defaults: a known category's table for the kind of task, else the role defaults (grip,
 body, function, cover, other) of the knowledge file; hazards cap a part (sharp, hot,
@@ -12,25 +12,25 @@ cover); holding it steady while the person works on it (the body); a hot drink h
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+import re
 
+from ..task_reading import normalise
+from .analysis import GEOMETRIC_ROLES, Analysis, geometric_label
 from .geometry import NodeGeometry
 from .knowledge import Knowledge
-
-if TYPE_CHECKING:
-    from .reasoner import Analysis
 
 COVERS = ("knob", "lid", "cap", "cork")
 
 
-def score(a: "Analysis", kb: Knowledge) -> None:
+def score(a: Analysis, kb: Knowledge) -> None:
     """Fill ``a.scores10`` and ``a.reasons`` (see the module docstring)."""
     base_scores(a, kb)
     apply_intent(a, kb)
     _finish(a)
+    _decide(a)
 
 
-def base_scores(a: "Analysis", kb: Knowledge) -> None:
+def base_scores(a: Analysis, kb: Knowledge) -> None:
     """The defaults: the category's table or the role defaults, hazards, width and size."""
     base_type = {"place": "pickup", "open": "use", "steady": "use"}.get(a.task_type, a.task_type)
     base_type = base_type if base_type in kb.role_defaults else "use"
@@ -60,8 +60,8 @@ def base_scores(a: "Analysis", kb: Knowledge) -> None:
                     s = cap
                     why.append(f"it is {hz}")
         else:
-            role = label if label in _geometric_roles() else _geometric_label(g)
-            s = _geometric_roles()[role].get(base_type, 4)
+            role = label if label in GEOMETRIC_ROLES else geometric_label(g)
+            s = GEOMETRIC_ROLES[role].get(base_type, 4)
             why.append(f"judged from its geometry only ({role})")
         if part is not None and hot and part.heats and not (cat and f"{a.task_type}+hot" in cat.tasks):
             cap = kb.hazard_caps.get("hot", {}).get(base_type, 0)
@@ -80,7 +80,7 @@ def base_scores(a: "Analysis", kb: Knowledge) -> None:
         a.notes.append("some parts have no width in cm, so the gripper width could not be checked for them")
 
 
-def canonical(a: "Analysis", label: str) -> str | None:
+def canonical(a: Analysis, label: str) -> str | None:
     """The part-vocabulary name a label stands for ("lid knob" -> knob, "jaws" -> jaw), or None."""
     if not label or a.vocab is None:
         return None
@@ -88,7 +88,7 @@ def canonical(a: "Analysis", label: str) -> str | None:
     return named[-1] if named else None
 
 
-def apply_intent(a: "Analysis", kb: Knowledge) -> None:
+def apply_intent(a: Analysis, kb: Knowledge) -> None:
     """What the wording says overrides the defaults (see the module docstring)."""
     it = a.intent
     if it is None:
@@ -149,17 +149,24 @@ def apply_intent(a: "Analysis", kb: Knowledge) -> None:
                 set_(g, 3, "left for the person to take the hot drink by")
     for g in nodes_of(it.avoid_parts):
         set_(g, 0, f"the task says to keep off the {part_of[g.id]}")
-    if it.evidence:
-        a.notes.append("from the wording: " + "; ".join(it.evidence))
 
 
-def _what_the_receiver_uses(a: "Analysis", kb: Knowledge) -> list[NodeGeometry]:
+def _decide(a: Analysis) -> None:
+    """The grasp the reading led to, as one decision ("receiver takes: handle -> robot holds: head")."""
+    if not a.geoms:
+        return
+    best = max(a.geoms, key=lambda g: (a.scores10[g.id], -a.geoms.index(g)))
+    held = a.labels.get(best.id) or best.shape
+    given = [a.labels.get(g.id) or g.id for g in a.geoms if a.reasons.get(g.id, "").startswith("the receiver takes")]
+    if given:
+        a.decisions.append(f"receiver takes: {', '.join(dict.fromkeys(given))} -> robot holds: {held} ({best.id})")
+    else:
+        a.decisions.append(f"robot holds: {held} ({best.id})")
+
+
+def _what_the_receiver_uses(a: Analysis, kb: Knowledge) -> list[NodeGeometry]:
     """The nodes a receiver who uses the object at once takes: the best part for the use the
     task names after "so I can ..." (the category's table, else the grip)."""
-    import re
-
-    from .intent import normalise
-
     t = normalise(a.facts.task)
     m = re.search(r"\bso (?:that )?\w+ (?:can|could|may) (.*)", t)
     ttype, _ = kb.task_type(m.group(1) if m else t, a.category)
@@ -170,30 +177,28 @@ def _what_the_receiver_uses(a: "Analysis", kb: Knowledge) -> list[NodeGeometry]:
     return [g for g in a.geoms if _role(a, kb, g) == "grip"]
 
 
-def _part(a: "Analysis", kb: Knowledge, g: NodeGeometry):
+def _part(a: Analysis, kb: Knowledge, g: NodeGeometry):
     label = a.labels.get(g.id, "")
     return (a.category.part(label) if a.category is not None else None) or kb.generic_part(label)
 
 
-def _role(a: "Analysis", kb: Knowledge, g: NodeGeometry) -> str:
+def _role(a: Analysis, kb: Knowledge, g: NodeGeometry) -> str:
     part = _part(a, kb, g)
     return part.role if part is not None else "other"
 
 
-def _hazards(a: "Analysis", kb: Knowledge, g: NodeGeometry) -> list[str]:
+def _hazards(a: Analysis, kb: Knowledge, g: NodeGeometry) -> list[str]:
     part = _part(a, kb, g)
     return list(part.hazards) if part is not None else []
 
 
-def _heats(a: "Analysis", kb: Knowledge, g: NodeGeometry) -> bool:
+def _heats(a: Analysis, kb: Knowledge, g: NodeGeometry) -> bool:
     part = _part(a, kb, g)
     return bool(part is not None and part.heats)
 
 
-def _is_drink(a: "Analysis", kb: Knowledge) -> bool:
+def _is_drink(a: Analysis, kb: Knowledge) -> bool:
     """A vessel one drinks from (the category says so, or the wording names a drink)."""
-    from .intent import normalise
-
     if a.category is not None and a.category.drink:
         return True
     words = [normalise(w) for w in kb.language.get("drinks", [])]
@@ -201,19 +206,7 @@ def _is_drink(a: "Analysis", kb: Knowledge) -> bool:
     return any(f" {w} " in text for w in words)
 
 
-def _geometric_roles() -> dict[str, dict[str, float]]:
-    from .reasoner import GEOMETRIC_ROLES
-
-    return GEOMETRIC_ROLES
-
-
-def _geometric_label(g: NodeGeometry) -> str:
-    from .reasoner import geometric_labels
-
-    return geometric_labels([g])[g.id]
-
-
-def _finish(a: "Analysis") -> None:
+def _finish(a: Analysis) -> None:
     """Several nodes of one part: the biggest piece is a little better (more to hold on to)."""
     by_label: dict[str, list[NodeGeometry]] = {}
     for g in a.geoms:

@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 from .geometry import NodeGeometry
-from .reasoner import Analysis
+from .analysis import Analysis
 
 _TASK_WORDS = {
     "use": "using it: the part the task works with must stay free, so the robot holds the part "
@@ -81,5 +81,7 @@ def task_text(a: Analysis) -> str:
     best = max(a.geoms, key=lambda g: a.scores10[g.id]) if a.geoms else None
     if best is not None:
         lines.append(f"So the best part to grasp is {best.id} ({a.labels.get(best.id) or best.shape}).")
+    if a.decisions:
+        lines.append("Reading of the task: " + "; ".join(a.decisions) + ".")
     lines += a.notes
     return "\n".join(lines)

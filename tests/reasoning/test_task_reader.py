@@ -8,20 +8,16 @@ from __future__ import annotations
 import pytest
 from support.graph_factory import graph, part
 
-from shapegrasp.reasoning.offline.intent import PartVocabulary, normalise, parse_intent
+from shapegrasp.reasoning.task_reading import TaskReader, normalise
 from shapegrasp.reasoning.offline.knowledge import load_knowledge
 
 
 @pytest.fixture(scope="module")
 def read():
+    from shapegrasp.reasoning.task_reading import PartVocabulary
+
     kb = load_knowledge()
-    vocab = PartVocabulary(kb.part_terms)
-
-    def _read(task: str):
-        ttype, _ = kb.task_type(task, None)
-        return parse_intent(task, vocab, kb.language, ttype)
-
-    return _read
+    return TaskReader(PartVocabulary(kb.part_terms), kb.language, kb.task_types).read
 
 
 @pytest.mark.parametrize("task,robot", [
