@@ -104,10 +104,10 @@ def bench_settings(args: argparse.Namespace):
                          phrasings=phrasings)
 
 
-def check_overrides(items: list, settings, variants: list) -> None:
+def check_overrides(items: list, settings, variants: list, session=None) -> None:
     """Fail in one line, before any item runs, on an override the pipeline's config cannot take
     (a typo, an unknown key or option): the first item's config is composed for every variant,
-    as each item's will be (the composed bases are kept for the run)."""
+    as each item's will be (in ``session``, which keeps the composed configs for the run)."""
     from shapegrasp.cli import override_syntax_error
 
     from .items import compose_item
@@ -116,7 +116,7 @@ def check_overrides(items: list, settings, variants: list) -> None:
     if problem:
         raise InputError(problem)
     for variant in variants if items else ():
-        compose_item(items[0].task, settings, variant)
+        compose_item(items[0].task, settings, variant, session)
 
 
 def _run(args: argparse.Namespace) -> int:
@@ -134,12 +134,14 @@ def _run(args: argparse.Namespace) -> int:
     items = select_items(args.tasks, args.first, args.split, phrasings=settings.phrasings, camera=args.camera)
     n_items = len(items)
     test_log = args.test_log or default_log_path(args.out)
-    if not args.report_only:
-        check_overrides(items, settings, variants)
     if args.report_only:
         log, unavailable = ResultsLog(args.out / "results.jsonl"), {}
     else:
-        log, unavailable = run_variants(variants, settings, progress=not args.no_progress)
+        from shapegrasp.api import Session
+
+        with Session() as session:
+            check_overrides(items, settings, variants, session)
+            log, unavailable = run_variants(variants, settings, progress=not args.no_progress, session=session)
         if log.repaired_bytes:
             print(f"note: dropped a truncated last line ({log.repaired_bytes} bytes) of "
                   f"{log.path}; that item ran again", file=sys.stderr)

@@ -126,30 +126,55 @@ def _key(override: str) -> str:
     return override.split("=", 1)[0].lstrip("+~")
 
 
-def item_overrides(task: TaskSpec, settings: BenchSettings) -> list[str]:
-    """The overrides that put one item into the simulator scene."""
-    attrs = ",".join(_quote(a) for a in task.attributes)
+def as_override(key: str, value: Any) -> str:
+    """``key=value`` in Hydra's override grammar for a Python value (strings quoted)."""
+    def fmt(v: Any) -> str:
+        if isinstance(v, bool):
+            return "true" if v else "false"
+        if v is None:
+            return "null"
+        if isinstance(v, (int, float)):
+            return repr(v)
+        if isinstance(v, (list, tuple)):
+            return "[" + ",".join(fmt(x) for x in v) + "]"
+        return _quote(str(v))
+
+    return f"{key}={fmt(value)}"
+
+
+def shared_choices(settings: BenchSettings) -> dict[str, str]:
+    """The config groups every item of a run selects: the camera's scene, segmenter, executor."""
+    return {"scene": CAMERAS[settings.camera], "segmenter": settings.segmenter,
+            "executor": "jaco_sim" if settings.executor else "none"}
+
+
+def shared_values(settings: BenchSettings) -> dict[str, Any]:
+    """The config values every item of a run shares: the seeds and the cache folder."""
     cache = settings.cache_dir or (settings.out_dir / "cache")
-    out = [f"scene={CAMERAS[settings.camera]}", f"scene.object={task.object_id}", f"scene.seed={settings.seed}",
-           f"seed={settings.seed}", f"object={_quote(object_name(task.object_id))}",
-           f"task={_quote(task.task)}", f"object_attributes=[{attrs}]",
-           f"segmenter={settings.segmenter}",
-           f"executor={'jaco_sim' if settings.executor else 'none'}",
-           f"cache_dir={_quote(str(Path(cache).resolve()))}"]
-    if task.gripper_max_width_cm is not None:
-        out += [f"robot.gripper_max_width_cm={task.gripper_max_width_cm}",
-                "robot.tell_llm_gripper_width=true"]
-    return out
+    return {"scene.seed": settings.seed, "seed": settings.seed, "cache_dir": str(Path(cache).resolve())}
 
 
 def item_values(task: TaskSpec) -> dict[str, Any]:
-    """The item's own config values (those ``item_overrides`` sets as key=value), as Python values."""
+    """The item's own config values: the simulated object, its name, the task, attributes."""
     out: dict[str, Any] = {"scene.object": task.object_id, "object": object_name(task.object_id),
                            "task": task.task, "object_attributes": list(task.attributes)}
     if task.gripper_max_width_cm is not None:
         out["robot.gripper_max_width_cm"] = task.gripper_max_width_cm
         out["robot.tell_llm_gripper_width"] = True
     return out
+
+
+def shared_overrides(settings: BenchSettings) -> list[str]:
+    """What every item shares, as overrides (the groups, then the values)."""
+    return ([f"{k}={v}" for k, v in shared_choices(settings).items()]
+            + [as_override(k, v) for k, v in shared_values(settings).items()])
+
+
+def item_overrides(task: TaskSpec, settings: BenchSettings) -> list[str]:
+    """The overrides that put one item into the simulator scene (the values above, as text:
+    for a config composed from scratch and for the records; runs set the item's values on a
+    copy of the shared config instead, see :func:`compose_item`)."""
+    return shared_overrides(settings) + [as_override(k, v) for k, v in item_values(task).items()]
 
 
 def merge_overrides(*groups: list[str]) -> list[str]:
@@ -162,47 +187,25 @@ def merge_overrides(*groups: list[str]) -> list[str]:
     return list(merged.values())
 
 
-def compose(overrides: list[str]):
-    """Compose the root config; inside a running Hydra app (the tuning app) use its Hydra."""
-    from hydra.core.global_hydra import GlobalHydra
-
+def compose(overrides: list[str]) -> Any:
+    """Compose the root config from scratch (also inside a running Hydra app, the tuner)."""
     from shapegrasp.api import compose_config
 
-    if GlobalHydra.instance().is_initialized():
-        from hydra import compose as hydra_compose
-
-        return hydra_compose(config_name="config", overrides=list(overrides))
     return compose_config(overrides)
 
 
-_BASE_CONFIGS: dict[tuple[str, ...], Any] = {}
+def compose_item(task: TaskSpec, settings: BenchSettings, variant: Variant, session: Any = None) -> Any:
+    """The item's config: the session's config for the overrides every item of the variant
+    shares (composed once per session), with the item's own values set on a copy.
 
+    Hydra applies plain ``key=value`` overrides after composing the defaults list, so setting
+    them on a copy of the composed config gives the config composing ``item_overrides`` would
+    (a test checks they are equal, ``hydra`` node aside); composing costs ~0.2 s, the copy a
+    few ms. Item keys the user's or the variant's overrides set are left to those overrides.
+    Without a ``session`` a new one composes (nothing is kept)."""
+    from shapegrasp.api import Session
 
-def compose_item(task: TaskSpec, settings: BenchSettings, variant: Variant) -> Any:
-    """The item's config: the variant's base config (composed once per process for the
-    overrides every item shares), with the item's own values set on a copy.
-
-    Hydra applies plain ``key=value`` overrides after composing the defaults list, so
-    setting them on a copy of the composed config gives the config ``compose`` would
-    (a test checks they are equal, ``hydra`` node aside); composing costs ~0.2 s, the copy
-    a few ms. Item keys
-    the user's or the variant's overrides set are left to those overrides.
-    """
-    import copy
-
-    from omegaconf import OmegaConf
-
-    shared = merge_overrides(item_overrides(task, settings), settings.overrides, variant.overrides)
-    own = {_key(ov): ov for ov in item_overrides(task, settings)}
-    values = {k: v for k, v in item_values(task).items() if own.get(k) in shared}
-    base = tuple(ov for ov in shared if not (_key(ov) in values and own.get(_key(ov)) == ov))
-    if base not in _BASE_CONFIGS:
-        if len(_BASE_CONFIGS) > 32:
-            _BASE_CONFIGS.clear()
-        _BASE_CONFIGS[base] = compose(list(base))
-    cfg = copy.deepcopy(_BASE_CONFIGS[base])
-    for key, value in values.items():
-        OmegaConf.update(cfg, key, value, merge=False)
-    return cfg
-
-
+    base = merge_overrides(shared_overrides(settings), settings.overrides, variant.overrides)
+    taken = {_key(ov) for ov in [*settings.overrides, *variant.overrides]}
+    values = {k: v for k, v in item_values(task).items() if k not in taken}
+    return (session or Session()).request_config(values, base)

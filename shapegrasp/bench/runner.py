@@ -6,12 +6,17 @@ the variant's), run it, score it against the simulator's ground truth, append th
 An item that raises is recorded with its error and the run goes on; a variant whose
 backend is missing (``MissingDependencyError``: no API key, no server) is skipped with the
 reason and nothing recorded, so a later run with the key fills it in.
+
+One :class:`shapegrasp.api.Session` sets up every run: it composes each variant's shared
+config once and keeps the components (a managed LLM server) warm across the items; with
+``jobs > 1`` each worker process holds its own.
 """
 from __future__ import annotations
 
 import time
 from typing import Any, Callable, Iterator
 
+from shapegrasp.api import Session
 from shapegrasp.errors import InputError, MissingDependencyError, ShapeGraspError
 from shapegrasp.objects.catalog import make_object, object_name
 
@@ -27,10 +32,8 @@ LLM_STAT_KEYS = ("calls", "cached_calls", "repairs", "latency_s", "latency_per_c
                  "tokens_per_s", "generation_tokens_per_s", "truncated_replies", "structured_modes")
 
 
-def run_item(item: BenchItem, variant: Variant, settings: BenchSettings) -> dict[str, Any]:
+def run_item(item: BenchItem, variant: Variant, settings: BenchSettings, session: Session) -> dict[str, Any]:
     """Run and score one item; errors become the record's ``error`` (except a missing backend)."""
-    from shapegrasp.api import run_pipeline
-
     task = item.task
     category = make_object(task.object_id, settings.seed).category
     record: dict[str, Any] = {
@@ -44,9 +47,9 @@ def run_item(item: BenchItem, variant: Variant, settings: BenchSettings) -> dict
     }
     t0 = time.perf_counter()
     try:
-        cfg = compose_item(task, settings, variant)
+        cfg = compose_item(task, settings, variant, session)
         run_dir = settings.out_dir / "runs" / variant.name / item.item_id.replace("#", "_")
-        out = run_pipeline(cfg, run_dir, write_pictures=settings.pictures, components=components())
+        out = session.run(cfg, run_dir, write_pictures=settings.pictures)
         record.update(score_run(out.artifacts, accepted_parts=task.accepted_parts,
                                 avoid_parts=task.avoid_parts, category=category))
         if settings.baselines and variant.table in ("main", ""):
@@ -79,16 +82,13 @@ def run_item(item: BenchItem, variant: Variant, settings: BenchSettings) -> dict
     return record
 
 
-def variant_unavailable(variant: Variant, settings: BenchSettings, item: BenchItem) -> str | None:
+def variant_unavailable(variant: Variant, settings: BenchSettings, item: BenchItem, session: Session) -> str | None:
     """Why the variant cannot run at all (a component it needs is missing: no API key, no
-    server, no model file), found by building its components once; None when it can.
+    server, no model file), found by building its pipeline once; None when it can.
 
-    The components stay built (warm) for the items that follow (``_COMPONENTS``)."""
-    from shapegrasp.api import build_pipeline, make_context
-
+    The components stay built (warm) in the session for the items that follow."""
     try:
-        cfg = compose_item(item.task, settings, variant)
-        build_pipeline(cfg, make_context(cfg, settings.out_dir / "runs", write_pictures=False), components())
+        session.pipeline(compose_item(item.task, settings, variant, session), settings.out_dir / "runs")
     except MissingDependencyError as exc:
         return str(exc)
     except Exception:  # noqa: BLE001 - a bad override or item: the items record it themselves
@@ -96,21 +96,21 @@ def variant_unavailable(variant: Variant, settings: BenchSettings, item: BenchIt
     return None
 
 
-_COMPONENTS: Any = None
+_WORKER_SESSION: Session | None = None  # a worker process's own session (jobs > 1)
 
 
-def components() -> Any:
-    """This process's components (LLM backends, a managed server), kept warm across items and
-    closed when the process exits."""
-    global _COMPONENTS
-    if _COMPONENTS is None:
-        import atexit
+def _start_worker() -> None:
+    """Pool initializer: this process's session, closed when the process ends."""
+    import multiprocessing.util
 
-        from shapegrasp.api import Components
+    global _WORKER_SESSION
+    _WORKER_SESSION = Session()
+    multiprocessing.util.Finalize(None, _WORKER_SESSION.close, exitpriority=10)
 
-        _COMPONENTS = Components()
-        atexit.register(_COMPONENTS.close)
-    return _COMPONENTS
+
+def _run_in_worker(item: BenchItem, variant: Variant, settings: BenchSettings) -> dict[str, Any]:
+    assert _WORKER_SESSION is not None, "started without _start_worker"
+    return run_item(item, variant, settings, _WORKER_SESSION)
 
 
 def check_same_settings(log: ResultsLog, variant: Variant, settings: BenchSettings) -> None:
@@ -131,8 +131,12 @@ def check_same_settings(log: ResultsLog, variant: Variant, settings: BenchSettin
 
 def run_variants(variants: list[Variant], settings: BenchSettings, *,
                  progress: bool = True, on_record: Callable[[dict[str, Any]], None] | None = None,
-                 ) -> tuple[ResultsLog, dict[str, str]]:
-    """Run every pending (variant, item); returns the log and the variants left out, with why."""
+                 session: Session | None = None) -> tuple[ResultsLog, dict[str, str]]:
+    """Run every pending (variant, item); returns the log and the variants left out, with why.
+    A ``session`` given is used (and left open); otherwise one is made and closed here."""
+    if session is None:
+        with Session() as own:
+            return run_variants(variants, settings, progress=progress, on_record=on_record, session=own)
     settings.out_dir.mkdir(parents=True, exist_ok=True)
     log = ResultsLog(settings.out_dir / "results.jsonl")
     items = select_items(settings.tasks, settings.first, settings.split, phrasings=settings.phrasings,
@@ -144,7 +148,7 @@ def run_variants(variants: list[Variant], settings: BenchSettings, *,
         pending = [it for it in v.select(items)
                    if (rec := log.get((v.name, it.item_id))) is None
                    or (settings.retry_failed and rec.get("status") != "ok")]
-        why = variant_unavailable(v, settings, pending[0]) if pending else None
+        why = variant_unavailable(v, settings, pending[0], session) if pending else None
         if why:
             unavailable[v.name] = why
             continue
@@ -156,7 +160,7 @@ def run_variants(variants: list[Variant], settings: BenchSettings, *,
         bar = tqdm(total=len(todo), unit="item", dynamic_ncols=True,
                    desc=f"bench ({len(log)} done before)")
     try:
-        for v, rec, err in _execute(todo, settings, unavailable):
+        for v, rec, err in _execute(todo, settings, unavailable, session):
             if err is not None:
                 unavailable.setdefault(v.name, err)
             elif rec is not None:
@@ -172,8 +176,8 @@ def run_variants(variants: list[Variant], settings: BenchSettings, *,
     return log, unavailable
 
 
-def _execute(todo: list[tuple[Variant, BenchItem]], settings: BenchSettings,
-             unavailable: dict[str, str]) -> Iterator[tuple[Variant, dict[str, Any] | None, str | None]]:
+def _execute(todo: list[tuple[Variant, BenchItem]], settings: BenchSettings, unavailable: dict[str, str],
+             session: Session) -> Iterator[tuple[Variant, dict[str, Any] | None, str | None]]:
     """Run the items, in this process or in ``settings.jobs`` worker processes, as they finish."""
     if settings.jobs <= 1:
         for v, it in todo:
@@ -181,17 +185,17 @@ def _execute(todo: list[tuple[Variant, BenchItem]], settings: BenchSettings,
                 yield v, None, None
                 continue
             try:
-                yield v, run_item(it, v, settings), None
+                yield v, run_item(it, v, settings, session), None
             except MissingDependencyError as exc:
                 yield v, None, str(exc)
         return
     import multiprocessing
     from concurrent.futures import ProcessPoolExecutor, as_completed
 
-    pool = ProcessPoolExecutor(max_workers=settings.jobs,
-                               mp_context=multiprocessing.get_context("spawn"))
+    pool = ProcessPoolExecutor(max_workers=settings.jobs, mp_context=multiprocessing.get_context("spawn"),
+                               initializer=_start_worker)
     try:
-        futures = {pool.submit(run_item, it, v, settings): v for v, it in todo}
+        futures = {pool.submit(_run_in_worker, it, v, settings): v for v, it in todo}
         for fut in as_completed(futures):
             v = futures[fut]
             try:

@@ -82,7 +82,7 @@ def test_runner_resumes_after_an_interruption(tmp_path, monkeypatch):
     """Items already in results.jsonl are not run again; a truncated record is."""
     calls: list[str] = []
 
-    def fake_run_item(item, variant, settings):  # stands in for the whole pipeline
+    def fake_run_item(item, variant, settings, session):  # stands in for the whole pipeline
         calls.append(item.item_id)
         if item.index == 1:
             return {**_record(variant.name, item.item_id), "status": "error", "error": "boom",
@@ -111,7 +111,7 @@ def test_runner_resumes_after_an_interruption(tmp_path, monkeypatch):
 
 
 def test_missing_backend_skips_the_variant_without_recording(tmp_path, monkeypatch):
-    def fake_run_item(item, variant, settings):
+    def fake_run_item(item, variant, settings, session):
         if variant.name == "backend_gpt4":
             raise MissingDependencyError("no OPENAI_API_KEY in the environment")
         return _record(variant.name, item.item_id, variant_overrides=list(variant.overrides))
@@ -186,6 +186,7 @@ def test_paper_suite_has_every_table_variant():
 def test_an_unreachable_llm_server_skips_its_variant(tmp_path, monkeypatch):
     import socket
 
+    from shapegrasp.api import Session
     from shapegrasp.bench.runner import variant_unavailable
 
     task = select_items()[0]
@@ -195,8 +196,9 @@ def test_an_unreachable_llm_server_skips_its_variant(tmp_path, monkeypatch):
         srv.listen(1)
         port = srv.getsockname()[1]
         up = Variant("backend_starling", ["llm=starling", f"llm.api_base=http://127.0.0.1:{port}/v1"])
-        assert variant_unavailable(up, settings, task) is None
-    monkeypatch.setattr(runner_mod, "_COMPONENTS", None)  # a new process: nothing built yet
-    why = variant_unavailable(up, settings, task)
-    assert why is not None and f"http://127.0.0.1:{port}/v1" in why
-    assert variant_unavailable(Variant("main"), settings, task) is None  # offline: no server
+        with Session() as session:
+            assert variant_unavailable(up, settings, task, session) is None
+    with Session() as session:  # a new process: nothing built yet
+        why = variant_unavailable(up, settings, task, session)
+        assert why is not None and f"http://127.0.0.1:{port}/v1" in why
+        assert variant_unavailable(Variant("main"), settings, task, session) is None  # offline: no server
