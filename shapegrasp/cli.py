@@ -1,26 +1,24 @@
 """`python -m shapegrasp`: the Hydra entry point.
 
-Errors a user can act on (ShapeGraspError) print as one line and exit with status 2;
-an unexpected exception prints one line naming the stage and exits with status 3.
-Set `debug=true` (or HYDRA_FULL_ERROR=1) to see the full traceback instead.
+Errors a user can act on (ShapeGraspError, a bad override, a run directory that cannot be
+written) print as one line and exit with status 2; an unexpected exception prints one line
+naming the stage and exits with status 3. Set `debug=true` (or HYDRA_FULL_ERROR=1) to see
+the full traceback instead. Secret-looking override values never appear in a message.
+``--help`` is answered from the config folder without composing (:mod:`.cli_help`).
 """
 from __future__ import annotations
 
 import logging
+import os
 import sys
+from contextlib import contextmanager
 from pathlib import Path
-from typing import Any
+from typing import Any, Iterator
 
-import hydra
-from hydra.core.hydra_config import HydraConfig
-from hydra.types import RunMode
-from omegaconf import DictConfig, OmegaConf
-
-from .api import CONF_DIR, Components, build_pipeline, make_context, run_pipeline
-from .config_schema import register_schemas
 from .atomic_io import write_json_atomic
+from .conf_dir import CONF_DIR
+from .config_errors import config_error, scrub
 from .errors import ShapeGraspError
-from .secrets import scrub_run_dir
 
 log = logging.getLogger("shapegrasp")
 
@@ -54,17 +52,18 @@ def summary_lines(result: dict[str, Any], run_dir: Path) -> list[str]:
     return lines
 
 
-def _fail(exc: BaseException, run_dir: Path, code: int, multirun: bool) -> None:
+def _fail(exc: BaseException, run_dir: Path, code: int, multirun: bool, overrides: list[str]) -> None:
     slot = getattr(exc, "stage_slot", None)
     where = f" in stage '{slot}'" if slot else ""
+    text = scrub(str(exc), overrides)
     if isinstance(exc, ShapeGraspError):
-        msg = f"error{where}: {exc}"
+        msg = f"error{where}: {text}"
     else:
-        msg = (f"internal error{where}: {type(exc).__name__}: {exc} "
+        msg = (f"internal error{where}: {type(exc).__name__}: {text} "
                f"(rerun with debug=true for the traceback)")
     print(msg, file=sys.stderr)
     try:
-        write_json_atomic(run_dir / "error.json", {"error": str(exc), "type": type(exc).__name__,
+        write_json_atomic(run_dir / "error.json", {"error": text, "type": type(exc).__name__,
                                                    "stage": slot, "exit_code": code})
     except OSError:
         pass
@@ -72,31 +71,38 @@ def _fail(exc: BaseException, run_dir: Path, code: int, multirun: bool) -> None:
         sys.exit(code)
 
 
-@hydra.main(version_base="1.3", config_path=str(CONF_DIR), config_name="config")
-def hydra_main(cfg: DictConfig) -> Any:
+def hydra_main(cfg: Any) -> Any:
+    """The task function Hydra calls with the composed config (see :func:`main`)."""
+    from hydra.core.hydra_config import HydraConfig
+    from hydra.types import RunMode
+    from omegaconf import OmegaConf
+
+    from .api import Session
+    from .secrets import scrub_run_dir
+
     hc = HydraConfig.get()
     run_dir = Path(hc.runtime.output_dir)
     multirun = hc.mode == RunMode.MULTIRUN
-    scrub_run_dir(run_dir, OmegaConf.to_container(cfg, resolve=False), hc.overrides.task)
+    task_overrides = list(hc.overrides.task)
+    scrub_run_dir(run_dir, OmegaConf.to_container(cfg, resolve=False), task_overrides)
+    session = Session(config=cfg)
     try:
         if cfg.print_dag:
-            components = Components()
-            try:
-                print(build_pipeline(cfg, make_context(cfg, run_dir, write_pictures=False), components).describe())
-            finally:
-                components.close()
+            print(session.describe_dag(cfg, run_dir))
             return None
-        out = run_pipeline(cfg, run_dir)
+        out = session.run(cfg, run_dir)
     except ShapeGraspError as exc:
         if cfg.debug:
             raise
-        _fail(exc, run_dir, EXIT_USER_ERROR, multirun)
+        _fail(exc, run_dir, EXIT_USER_ERROR, multirun, task_overrides)
         return None
     except Exception as exc:  # noqa: BLE001 - one readable line instead of a library traceback
         if cfg.debug:
             raise
-        _fail(exc, run_dir, EXIT_INTERNAL_ERROR, multirun)
+        _fail(exc, run_dir, EXIT_INTERNAL_ERROR, multirun, task_overrides)
         return None
+    finally:
+        session.close()
     for line in summary_lines(out.result, run_dir):
         log.info(line)
     return (out.result.get("selected") or {}).get("score")
@@ -158,11 +164,74 @@ def _search_dirs(args: list[str]) -> list[Path]:
     return dirs
 
 
+_HELP_FLAGS = ("--help", "-h")
+
+
 def main() -> None:
     args = sys.argv[1:]
+    if any(a in _HELP_FLAGS for a in args):
+        from .cli_help import help_text
+
+        print(help_text(CONF_DIR))
+        sys.exit(0)
     problem = override_syntax_error(args) or unknown_group_option(args, _search_dirs(args))
     if problem is not None:
-        print(f"error: {problem}", file=sys.stderr)
+        print(f"error: {scrub(problem, args)}", file=sys.stderr)
         sys.exit(EXIT_USER_ERROR)
-    register_schemas()  # the option files' schemas (derived from the plugins' Params)
-    hydra_main()
+    import hydra
+
+    from .config_schema import register_schemas
+
+    register_schemas()  # the option files' schemas (derived from the plugins' Params, made when used)
+    app = hydra.main(version_base="1.3", config_path=str(CONF_DIR), config_name="config")(hydra_main)
+    with _hydra_errors_as_one_line(args):
+        app()
+
+
+@contextmanager
+def _hydra_errors_as_one_line(args: list[str]) -> Iterator[None]:
+    """While Hydra runs: what it reports before or around the task (a bad override, a run
+    directory it cannot create) becomes one line and exit 2 (3 for an unexpected error)
+    instead of its several lines, tracebacks and exit 1; and a plain run composes its config
+    once (Hydra 1.3 composes it a second time only to read ``hydra.mode``, which no option
+    file sets: that first composition runs only when an argument could set it)."""
+    from hydra._internal import utils as hydra_utils
+    from hydra._internal.hydra import Hydra
+
+    debug = os.environ.get("HYDRA_FULL_ERROR") == "1" or any(
+        a.replace(" ", "").lower() in ("debug=true", "debug=1", "+debug=true") for a in args)
+    saved_report, saved_mode = hydra_utils.run_and_report, Hydra.get_mode
+
+    def report(func: Any) -> Any:
+        try:
+            return func()
+        except Exception as exc:  # noqa: BLE001 - the one line
+            if debug:
+                raise
+            code, line = setup_error_line(exc, args)
+            print(line, file=sys.stderr)
+            sys.exit(code)
+
+    def get_mode(self: Any, config_name: Any, overrides: list[str]) -> Any:
+        if any("mode" in o or o.startswith(("+", "hydra.searchpath")) for o in overrides):
+            return saved_mode(self, config_name=config_name, overrides=overrides)
+        return None
+
+    hydra_utils.run_and_report, Hydra.get_mode = report, get_mode
+    try:
+        yield
+    finally:
+        hydra_utils.run_and_report, Hydra.get_mode = saved_report, saved_mode
+
+
+def setup_error_line(exc: BaseException, args: list[str]) -> tuple[int, str]:
+    """(exit code, one line) for an exception Hydra raised while composing or preparing a run."""
+    problem = config_error(exc, args)
+    if problem is not None:
+        return EXIT_USER_ERROR, f"error: {problem}"
+    if isinstance(exc, OSError):
+        where = f" {exc.filename}" if exc.filename else ""
+        return EXIT_USER_ERROR, scrub(f"error: cannot write the run directory{where}: "
+                                      f"{exc.strerror or exc} (hydra.run.dir / hydra.sweep.dir)", args)
+    return EXIT_INTERNAL_ERROR, scrub(f"internal error: {type(exc).__name__}: {exc} "
+                                      f"(rerun with debug=true for the traceback)", args)

@@ -2,7 +2,8 @@
 
 For every built-in plugin, :func:`register_schemas` stores a structured config (a dataclass
 made from its ``Params``: the same keys, types and defaults, plus ``plugin: <name>``) in
-Hydra's ConfigStore as ``schema/<kind>/<name>``. An option file ``conf/<kind>/<name>.yaml``
+Hydra's ConfigStore as ``schema/<kind>/<name>``, made when a composed config first loads it
+(:class:`LazySchemaNode`), so composing imports only the selected plugins' modules. An option file ``conf/<kind>/<name>.yaml``
 starts from that schema through its defaults list and holds only what the option changes:
 
     defaults:
@@ -18,8 +19,10 @@ from __future__ import annotations
 import dataclasses
 import types
 import typing
-from typing import Any, Literal, Optional, Union
+from typing import Any, Callable, Literal, Optional, Union
 
+from hydra.core.config_store import ConfigNode
+from omegaconf import OmegaConf
 from pydantic import BaseModel
 from pydantic_core import PydanticUndefined
 
@@ -74,25 +77,65 @@ def schema_dataclass(name: str, model: type[BaseModel], plugin: str | None) -> t
 
 
 def builtin_plugin_classes() -> dict[tuple[str, str], type]:
-    """(kind, name) -> class of every built-in plugin (imports the plugin modules)."""
+    """(kind, name) -> class of every built-in plugin (imports every plugin module: for tests
+    and tools; composing a config imports only the selected ones, see :func:`register_schemas`)."""
     from .registry import builtin_names, registry
     from .stage_kinds import KINDS
 
     return {(kind, name): registry(kind).get(name) for kind in KINDS for name in builtin_names(kind)}
 
 
+def plugin_schema(kind: str, name: str) -> type:
+    """The schema dataclass of one plugin (imports its module)."""
+    from .registry import registry
+
+    cls = registry(kind).get(name)
+    return schema_dataclass(f"{cls.__name__}Schema", cls.Params, plugin=name)
+
+
+class LazySchemaNode(ConfigNode):
+    """A ConfigStore entry whose config is made on first load: the plugin module is imported
+    only when an option file of the composed config names its schema."""
+
+    def __init__(self, name: str, group: str, make: Callable[[], Any]) -> None:
+        self.name, self.group, self.package, self.provider = name, group, "_group_", "shapegrasp"
+        self._box: list[Any] = [None, make]  # shared by the shallow copies ConfigStore.load makes
+
+    @property  # type: ignore[override]
+    def node(self) -> Any:
+        if self._box[0] is None:
+            self._box[0] = OmegaConf.structured(self._box[1]())
+        return self._box[0]
+
+    @node.setter
+    def node(self, value: Any) -> None:
+        self._box = [value, self._box[1]]  # ConfigStore.load sets a deep copy on its own copy
+
+
 def register_schemas() -> None:
-    """Store every built-in plugin's schema (and the robot's) in Hydra's ConfigStore, once."""
+    """Register every built-in plugin's schema (and the robot's) in Hydra's ConfigStore, once,
+    without importing the plugins: each is made when a composed config first loads it."""
     global _registered
     if _registered:
         return
     from hydra.core.config_store import ConfigStore
 
-    from .plugin import RobotSpec
+    from .registry import builtin_names
+    from .stage_kinds import KINDS
 
     cs = ConfigStore.instance()
-    for (kind, name), cls in builtin_plugin_classes().items():
-        cs.store(group=f"schema/{kind}", name=name,
-                 node=schema_dataclass(f"{cls.__name__}Schema", cls.Params, plugin=name))
-    cs.store(group="schema", name="robot", node=schema_dataclass("RobotSchema", RobotSpec, plugin=None))
+    for kind in KINDS:
+        for name in builtin_names(kind):
+            group = f"schema/{kind}"
+            cs.store(group=group, name=name, node={})  # creates the group; replaced just below
+            folder = cs.repo["schema"][kind]
+            folder[f"{name}.yaml"] = LazySchemaNode(f"{name}.yaml", group,
+                                                    lambda k=kind, n=name: plugin_schema(k, n))
+    cs.store(group="schema", name="robot", node=_robot_schema())
     _registered = True
+
+
+def _robot_schema() -> type:
+    from .plugin import RobotSpec
+
+    return schema_dataclass("RobotSchema", RobotSpec, plugin=None)

@@ -101,6 +101,14 @@ class Plugin(ABC):
                                   f"the config; export it in an environment variable and name that "
                                   f"variable instead (e.g. api_key_env)") from None
             msg = str(err.get("msg", "")).removeprefix("Value error, ")
+            if err.get("type") == "extra_forbidden":
+                from .config_errors import nearest
+
+                known = list(cls.Params.model_fields)
+                hint = nearest(loc, known)
+                raise ConfigError(f"{where}: no parameter '{loc}'"
+                                  + (f"; did you mean {', '.join(hint)}?" if hint else "")
+                                  + f" (its parameters: {', '.join(known) or 'none'})") from None
             if err.get("type") == "missing":
                 raise ConfigError(f"{where}: parameter '{loc}' is required: give it on the command "
                                   f"line ({where.split(' ')[0]}.{loc}=...)") from None

@@ -91,7 +91,7 @@ def _override(kind: str, option: str) -> str:
     return f"decomposer@{_slot(kind, option)}={option}" if kind == "decomposer" else f"{kind}={option}"
 
 
-def test_help_does_not_import_heavy_libraries():
+def test_help_lists_the_slots_and_their_options_without_composing():
     code = textwrap.dedent("""
         import runpy, sys
         sys.argv = ["shapegrasp", "--help"]
@@ -99,11 +99,20 @@ def test_help_does_not_import_heavy_libraries():
             runpy.run_module("shapegrasp", run_name="__main__")
         except SystemExit:
             pass
-        print("HEAVY", sorted(m for m in ("litellm", "open3d", "sapien", "torch") if m in sys.modules))
+        print("LOADED", sorted(m for m in ("litellm", "open3d", "sapien", "torch", "numpy", "hydra", "omegaconf")
+                               if m in sys.modules), [m for m in sys.modules if m.startswith("shapegrasp_plugins")])
     """)
     out = subprocess.run([sys.executable, "-c", code], cwd=REPO, capture_output=True, text=True, timeout=120)
-    assert "HEAVY []" in out.stdout, out.stdout + out.stderr
-    assert "scene: " in out.stdout or "== Configuration groups ==" in out.stdout
+    assert "LOADED [] []" in out.stdout, out.stdout + out.stderr
+    lines = out.stdout.splitlines()
+    row = {ln.split()[0]: ln for ln in lines if ln.startswith("  ") and ln.split()}
+    assert "depth_plane*" in row["segmenter"] and "sam" in row["segmenter"]
+    assert "offline*" in row["llm"] and "gpt4" in row["llm"]
+    assert "both*" in row["decomp"] and "heuristic" in row["decomp"]
+    assert "schema" not in out.stdout and "decomposer " not in out.stdout and "coacd_2d" not in out.stdout
+    for group in GROUPS:  # every group a user chooses is listed
+        if group != "decomposer":
+            assert group in row, group
 
 
 def test_cfg_job_shows_composed_config(run_cli):

@@ -101,8 +101,10 @@ def test_invalid_parameter_is_one_clear_config_error(ctx, clean_registry):
     assert stage.params.threshold == 0.7
     with pytest.raises(ConfigError, match="invalid parameter 'threshold'"):
         build({"plugin": "param_seg", "threshold": "high"}, ctx, slot="segmenter")
-    with pytest.raises(ConfigError, match="invalid parameter 'colour'"):
+    with pytest.raises(ConfigError, match=r"no parameter 'colour' \(its parameters: threshold\)"):
         build({"plugin": "param_seg", "colour": 1}, ctx, slot="segmenter")
+    with pytest.raises(ConfigError, match="no parameter 'treshold'; did you mean threshold"):
+        build({"plugin": "param_seg", "treshold": 1}, ctx, slot="segmenter")
     with pytest.raises(PluginError, match="no 'plugin' key"):
         build({"threshold": 1}, ctx, slot="segmenter")
 
