@@ -64,6 +64,11 @@ def base_item_id(item_id: str) -> str:
     return item_id.split("@", 1)[0]
 
 
+def split_key(split: str, camera: str = "top-down") -> str:
+    """The metrics' key of one split seen by one camera: 'dev', 'dev@oblique'."""
+    return split if camera == "top-down" else f"{split}@{camera}"
+
+
 def split_items(split: str = "paper") -> list[BenchItem]:
     """Every run of a split: the paper suite's 49 tasks, or each paraphrase of each task-set item."""
     if split == "paper":

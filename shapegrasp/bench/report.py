@@ -3,6 +3,9 @@ from __future__ import annotations
 
 from typing import Any
 
+from .items import split_key
+from .report_cameras import camera_section
+from .report_headline import headline, protocol
 from .suites import THRESHOLD_OBJECTS
 
 # The paper's baselines (real robot; Table II), shown beside our rows. The paper's figures
@@ -44,7 +47,6 @@ def _not_run(metrics: dict[str, Any], name: str, what: str | None) -> str:
 
 
 def _main_backend(metrics: dict[str, Any]) -> str | None:
-    from .summary import split_key
 
     s = metrics.get("settings") or {}
     key = split_key(s.get("split", "paper"), s.get("camera", "top-down"))
@@ -122,9 +124,7 @@ def render_report(metrics: dict[str, Any]) -> str:
            "oblique`), scored against the simulator's exact part labels. "
            "The paper's numbers are from a real Kinova Jaco with an Oak-D SR camera and GPT-4; no "
            "parameter was tuned per item here.", ""]
-    from .report_headline import headline, protocol
 
-    from .report_cameras import camera_section
 
     out += headline(metrics) + camera_section(metrics) + protocol(metrics)
     if not metrics.get("variants"):

@@ -8,9 +8,13 @@ from typing import Any
 from shapegrasp.atomic_io import write_json_atomic
 
 from .aggregate import aggregate
+from .items import base_item_id, split_key
+from .protocol import protocol_status
 from .report import PAPER, render_report
 from .results_store import ResultsLog
-from .suites import THRESHOLD_OBJECTS, Variant
+from .suites import THRESHOLD_OBJECTS, Variant, experiments
+
+__all__ = ["split_key", "write_outputs"]
 
 
 def _gamma_of(name: str) -> tuple[str, float] | None:
@@ -80,11 +84,6 @@ SPLIT_ORDER = ("dev", "test", "paper")
 CAMERA_ORDER = ("top-down", "oblique")
 
 
-def split_key(split: str, camera: str = "top-down") -> str:
-    """The metrics' key of one split seen by one camera: 'dev', 'dev@oblique'."""
-    return split if camera == "top-down" else f"{split}@{camera}"
-
-
 def record_camera(record: dict[str, Any]) -> str:
     return str(record.get("camera") or "top-down")
 
@@ -105,8 +104,6 @@ def build_metrics(log: ResultsLog, variants: list[Variant], unavailable: dict[st
     """metrics.json's content: per split (paper, dev, test) and camera (key ``split_key``),
     every variant's aggregate, the main variant per category and per tag; the two cameras
     side by side on their common items; the threshold series; the test-split protocol."""
-    from .protocol import protocol_status
-    from .suites import experiments
 
     out: dict[str, Any] = {"settings": settings, "splits": {}, "variants": {}, "unavailable": dict(unavailable),
                            "paper": PAPER, "not_run": {}}
@@ -144,7 +141,6 @@ def build_metrics(log: ResultsLog, variants: list[Variant], unavailable: dict[st
 def camera_comparison(records: list[dict[str, Any]]) -> dict[str, Any]:
     """Per split run with both cameras: each camera's aggregates of every variant over the items
     both cameras ran (matched by the item id without its camera suffix)."""
-    from .items import base_item_id
 
     out: dict[str, Any] = {}
     for split in SPLIT_ORDER:
