@@ -14,6 +14,7 @@ from shapegrasp.reasoning.graph_text import render_graph_text
 from shapegrasp.stage_kinds import Reasoner
 
 TRANSCRIPT_NAME = "llm_transcript.json"
+NOT_PLACED = "task not placed:"  # a task-reasoning line that begins so goes into the result's notes
 
 
 @register("four_stage")
@@ -93,6 +94,9 @@ class FourStageReasoner(Reasoner):
             notes.append(f"gripper max width {width:g} cm given to the LLM")
         if attributes:
             notes.append(f"object attributes in the prompt: {', '.join(attributes)}")
+        # a reasoner that could not tell what the task asks says so in its task reasoning
+        notes += [line.strip() for line in (result.task_reasoning or "").splitlines()
+                  if line.strip().lower().startswith(NOT_PLACED)]
         if result.repairs:
             notes.append(f"{result.repairs} structured repl{'y' if result.repairs == 1 else 'ies'} "
                          f"repaired by re-asking with the validation error")

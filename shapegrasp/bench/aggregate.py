@@ -86,6 +86,7 @@ def aggregate(records: Iterable[dict[str, Any]]) -> dict[str, Any]:
                                          len(recs)),
         "selected_avoided_part": _ratio(sum(bool(r.get("selected_avoided_part")) for r in ok),
                                         len(recs)),
+        "n_task_not_placed": sum(bool(r.get("task_not_placed")) for r in ok),
         "lift_success": _ratio(sum(bool(r.get("lift_success")) for r in executed), len(executed))
         if executed else None,
         "lift_success_lenient": _ratio(sum(bool(r.get("lift_success_lenient")) for r in executed), len(executed))

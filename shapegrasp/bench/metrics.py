@@ -197,6 +197,8 @@ def score_run(artifacts: dict[str, Any], *, accepted_parts: list[str], avoid_par
         "part_selection_node": sel.get("gt_part") in accepted_parts,
         "reasoner_top_correct": top.get("gt_part") in accepted_parts,
         "selected_avoided_part": selection["avoided"],
+        "task_not_placed": any(str(n).lower().startswith("task not placed:")
+                               for n in getattr(reasoning, "notes", []) or []),
         "lift": None,
         "lift_success": None,
         "lift_success_lenient": None,

@@ -95,3 +95,85 @@ def test_an_unknown_object_named_parts_are_looked_for(offline):
     assert res.labels["circle1"] == "knob" and res.top_id == "circle1"
     res, _ = offline("samovar", "carry the samovar to the table", g)
     assert res.top_id == "rect2"  # a narrow part fixed to the body: the handle
+
+
+# ---- the task reader's grammar: phrasings written for these tests (not benchmark items) ----
+
+@pytest.mark.parametrize("task,given", [
+    ("hand the trowel across so that my neighbour can grab it by the grip", ["handle"]),
+    ("give the ladle to her; she'll take it by its handle", ["handle"]),
+    ("pass the saw over so the person can hold the handle", ["handle"]),
+])
+def test_a_receiver_clause_names_the_receivers_part(read, task, given):
+    it = read(task)
+    assert it.kind == "handover" and it.receiver_parts == given and not it.robot_parts
+    assert f"receiver takes: {given[0]}" in it.decisions
+
+
+@pytest.mark.parametrize("task,avoid,robot", [
+    ("carry the teapot without touching the lid", ["lid"], []),
+    ("don't grab the trowel by its blade", ["blade"], []),
+    ("keep your fingers off the hot body while you move the kettle", ["body"], []),
+    ("lift the pan by anything but the handle", ["handle"], []),
+    ("move the saw, never by the blade", ["blade"], []),
+    ("grip the brush not by the handle but by the head", ["handle"], ["head"]),
+])
+def test_negation_and_exclusion_keep_parts_off(read, task, avoid, robot):
+    it = read(task)
+    assert it.avoid_parts == avoid and it.robot_parts == robot
+    assert any(d.startswith(f"keep off: {avoid[0]}") for d in it.decisions)
+
+
+@pytest.mark.parametrize("task,attrs", [
+    ("bring over the scalding teapot", ["hot"]),
+    ("careful, the chisel is razor sharp; pass it to me", ["sharp"]),
+    ("move the fragile vase to the shelf", ["fragile"]),
+    ("move the vase to the shelf", []),
+])
+def test_attributes_in_the_wording(read, task, attrs):
+    it = read(task)
+    assert it.attributes == attrs and it.hot is ("hot" in attrs)
+
+
+@pytest.mark.parametrize("task,kind", [
+    ("proffer the trowel to the gardener", "handover"),  # proffer: a sense of "offer"
+    ("hoist the kettle", "pickup"),  # hoist: under "raise"
+    ("decant the lemonade", "use"),  # decant: under "pour"
+    ("scour the frying pan", "clean"),  # scour: a kind of "scrub"/"clean"
+    ("stabilise the vase while I arrange the flowers", "steady"),
+])
+def test_verbs_no_list_names_find_their_intent_through_wordnet(read, task, kind):
+    it = read(task)
+    assert it.kind == kind
+    assert it.verbs and (it.verbs[0].how == "seed" or it.verbs[0].how.startswith("WordNet:"))
+
+
+def test_a_task_with_no_intent_is_not_placed(read):
+    it = read("the teapot, the blue one")
+    assert it.kind is None and not it.placed
+    assert any(d.startswith("not placed:") for d in it.decisions)
+
+
+def test_wordings_of_one_task_read_alike(read):
+    """Five wordings of "give it, the receiver takes the handle": one reading."""
+    wordings = ["hand over the ladle so they can take it by the handle",
+                "could you give me the ladle? I'll take it by the handle",
+                "pass the ladle handle first",
+                "offer the ladle with the handle pointing towards me",
+                "give me the ladle and leave the handle free for me"]
+    readings = {(read(w).kind, tuple(read(w).receiver_parts)) for w in wordings}
+    assert readings == {("handover", ("handle",))}
+
+
+def test_the_decisions_reach_the_transcript_and_an_unplaced_task_the_result(offline):
+    """The receiver takes the handle, so the robot holds the head: both written into the task
+    reasoning of the transcript; a task with no intent is scored and says so in the result."""
+    hammer = graph([part("rect0", "rectangle", (10, 20), 2.0, 6.0, 0, "gray"),
+                    part("rect1", "rectangle", (26, 20), 24.0, 2.0, 0, "maroon")], [("rect0", "rect1", 2.0)])
+    res, t = offline("hammer", "pass it over so that they can take it by the handle", hammer)
+    assert res.top_id == "rect0"
+    task_reasoning = next(c for c in t["calls"] if c["stage"] == "task_reasoning")["reply"]
+    assert "receiver takes: handle -> robot holds: head (rect0)" in task_reasoning
+    assert not any(n.lower().startswith("task not placed") for n in res.notes)
+    res, _ = offline("hammer", "the red one, if you please", hammer)
+    assert any(n.lower().startswith("task not placed:") for n in res.notes)

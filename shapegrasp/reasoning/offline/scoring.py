@@ -157,7 +157,7 @@ def _decide(a: Analysis) -> None:
         return
     best = max(a.geoms, key=lambda g: (a.scores10[g.id], -a.geoms.index(g)))
     held = a.labels.get(best.id) or best.shape
-    given = [a.labels.get(g.id) or g.id for g in a.geoms if a.reasons.get(g.id, "").startswith("the receiver takes")]
+    given = [a.labels.get(g.id) or g.id for g in a.geoms if a.reasons.get(g.id, "").startswith("the receiver takes the ")]
     if given:
         a.decisions.append(f"receiver takes: {', '.join(dict.fromkeys(given))} -> robot holds: {held} ({best.id})")
     else:
