@@ -486,9 +486,9 @@ language:
   # sense within two hypernym steps of a seed's), else it is unknown
   intent_verbs:
     handover: [hand, hand over, give, pass, offer, deliver, present, bring, toss, slide, lend, hold out]
-    steady: [steady, stabilize, stabilise, brace, secure]
+    steady: [steady, stabilize, stabilise, brace]
     open: [open, uncover, uncap, uncork]
-    place: [put away, put back, put down, place, set down, store, stow, tidy, tidy away, shelve, hang up]
+    place: [put, put away, put back, put down, place, lay, set down, store, stow, tidy, tidy away, shelve, hang up]
     use: [use, utilize, employ, wield, operate]
     pickup: [pick up, lift, raise, hold, grab, grasp, carry, take, move, fetch, get, hoist, collect, grip]
     clean: [clean, wash, wipe, rinse, scrub, dry]

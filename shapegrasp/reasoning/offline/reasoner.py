@@ -65,9 +65,11 @@ def analyse_conversation(facts: ConversationFacts, knowledge: Knowledge | None =
 
 def _task_type(kind: str | None, ttype: str | None, cat) -> str | None:
     """The reader's intent, except that a category's own kind of task (a phrase of its
-    ``task_phrases``: a light bulb's "install") wins over a plain use, pickup or clean."""
+    ``task_phrases``: a light bulb's "install", a hanger's "hang") wins over a plain use,
+    pickup, clean or place: it says more about the same act. Who takes what (handover), a
+    cover taken off (open) and holding it still for the person (steady) win over it."""
     own = ttype is not None and cat is not None and ttype in cat.task_phrases
-    if kind in ("handover", "place", "open", "steady") or (kind is not None and not own):
+    if kind in ("handover", "open", "steady") or (kind is not None and not own):
         return kind
     return ttype or kind
 

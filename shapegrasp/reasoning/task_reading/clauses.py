@@ -154,9 +154,12 @@ def _is_verb(word: str, verbs: VerbClasses) -> bool:
 def _phrasal(toks: list[str], i: int, verbs: VerbClasses) -> str:
     """The verb at ``i``, joined to a particle within the next three words when the pair is a
     seed verb, or when WordNet knows the pair and the verb alone is no seed ("pass it over"
-    stays "pass")."""
+    stays "pass"). A particle after the verb's object and before a noun phrase is a
+    preposition ("hang the coat on the hook" stays "hang"; "pick up the cup" joins)."""
     base = lemma(toks[i])
     for j in range(i + 1, min(i + 4, len(toks))):
+        if toks[j] in PARTICLES and j > i + 1 and j + 1 < len(toks) and toks[j + 1] in DETERMINERS - {"it", "them"}:
+            break  # "hang the hanger on the rail": a preposition before its noun, not a particle
         if toks[j] in PARTICLES:
             pair = f"{base} {toks[j]}"
             if pair in verbs.seeds or (base not in verbs.seeds and verbs.is_verb(pair.replace(" ", "_"))):
