@@ -176,7 +176,8 @@ class TaskReader:
                                         and self.verbs.classify(c.verb or "").intent in HOLD_INTENTS + ("open",))
             if not gripped and not instead:
                 continue
-            if c.verb and self.verbs.classify(c.verb).intent == "open" and part in self.lang.get("covers", []):
+            if part in r.opens or (c.verb and self.verbs.classify(c.verb).intent == "open"
+                                   and part in self.lang.get("covers", [])):
                 continue  # "take the lid off": what is opened, not where it is held
             if c.agent == "receiver":
                 r.receiver_parts.append(part)
