@@ -27,7 +27,7 @@ REPO = Path(__file__).resolve().parents[1]
 
 def commands(tmp: Path) -> dict[str, list[str]]:
     py = [sys.executable]
-    run = [f"hydra.run.dir={tmp}/run", f"cache_dir={tmp}/cache", "pictures=false"]
+    run = [f"hydra.run.dir={tmp}/run", f"cache_dir={tmp}/cache"]  # as `python -m shapegrasp`, pictures too
     return {"python -c pass": py + ["-c", "pass"],
             "--help": py + ["-m", "shapegrasp", "--help"],
             "--cfg job": py + ["-m", "shapegrasp", "--cfg", "job"],

@@ -3,7 +3,8 @@
 For every built-in plugin, :func:`register_schemas` stores a structured config (a dataclass
 made from its ``Params``: the same keys, types and defaults, plus ``plugin: <name>``) in
 Hydra's ConfigStore as ``schema/<kind>/<name>``, made when a composed config first loads it
-(:class:`LazySchemaNode`), so composing imports only the selected plugins' modules. An option file ``conf/<kind>/<name>.yaml``
+(:class:`LazySchemaNode`) and kept on disk (:mod:`shapegrasp.schema_cache`), so composing
+imports at most the selected plugins' modules, and none once their schemas are cached. An option file ``conf/<kind>/<name>.yaml``
 starts from that schema through its defaults list and holds only what the option changes:
 
     defaults:
@@ -86,7 +87,15 @@ def builtin_plugin_classes() -> dict[tuple[str, str], type]:
 
 
 def plugin_schema(kind: str, name: str) -> type:
-    """The schema dataclass of one plugin (imports its module)."""
+    """The schema dataclass of one built-in plugin: from the schema cache (no import) or made
+    from its Params (imports its module; :mod:`shapegrasp.schema_cache`)."""
+    from .schema_cache import cached_schema
+
+    return cached_schema(kind, name, lambda: imported_schema(kind, name))
+
+
+def imported_schema(kind: str, name: str) -> type:
+    """The schema dataclass of one plugin, made from its Params (imports its module)."""
     from .registry import registry
 
     cls = registry(kind).get(name)
@@ -120,11 +129,10 @@ def register_schemas() -> None:
         return
     from hydra.core.config_store import ConfigStore
 
-    from .registry import builtin_names
-    from .stage_kinds import KINDS
+    from .registry import builtin_kinds, builtin_names
 
     cs = ConfigStore.instance()
-    for kind in KINDS:
+    for kind in builtin_kinds():  # the kinds' folders, without importing stage_kinds (numpy)
         for name in builtin_names(kind):
             group = f"schema/{kind}"
             cs.store(group=group, name=name, node={})  # creates the group; replaced just below

@@ -108,6 +108,12 @@ def builtin_names(kind: str) -> list[str]:
                   if not m.name.startswith("_") and not m.ispkg)
 
 
+def builtin_kinds() -> list[str]:
+    """The plugin kinds with a folder of built-in plugins (``plugins/<kind>/``), without importing them."""
+    pkg = importlib.import_module(BUILTIN_PACKAGE)
+    return sorted(m.name for m in pkgutil.iter_modules(pkg.__path__) if m.ispkg and not m.name.startswith("_"))
+
+
 REGISTRIES: dict[str, Registry] = {}
 
 

@@ -147,3 +147,46 @@ def test_presets_compose_through_the_defaults_list():
     assert len(set(gpt4) - {"defaults"}) <= 3 and len(set(starling) - {"defaults"}) <= 4
     cfg = compose_config(["llm=starling"])
     assert cfg.llm.plugin == "litellm" and cfg.llm.max_retries == 4  # from LiteLLMBackend.Params
+
+
+def test_the_schema_cache_gives_every_plugin_the_schema_its_params_give(tmp_path, monkeypatch):
+    """Each built-in plugin's schema read back from the cache equals the one made from its
+    Params: the same keys, types, defaults (the cache is what composing uses)."""
+    import dataclasses
+
+    from omegaconf import OmegaConf
+
+    from shapegrasp.config_schema import imported_schema
+    from shapegrasp.registry import builtin_kinds, builtin_names
+    from shapegrasp.schema_cache import cached_schema, from_spec, to_spec
+
+    monkeypatch.setenv("SHAPEGRASP_CACHE_DIR", str(tmp_path))
+    n = 0
+    for kind in builtin_kinds():
+        for name in builtin_names(kind):
+            made = imported_schema(kind, name)
+            spec = to_spec(made)
+            assert spec is not None, f"{kind}/{name}: a default JSON cannot hold"
+            again = from_spec(made.__name__, spec)
+            assert [(f.name, f.type) for f in dataclasses.fields(again)] == \
+                [(f.name, f.type) for f in dataclasses.fields(made)], f"{kind}/{name}"
+            assert OmegaConf.to_yaml(OmegaConf.structured(again)) == OmegaConf.to_yaml(OmegaConf.structured(made))
+            cached_schema(kind, name, lambda m=made: m)  # writes the cache
+            read = cached_schema(kind, name, lambda: pytest.fail("not read from the cache"))
+            assert OmegaConf.to_yaml(OmegaConf.structured(read)) == OmegaConf.to_yaml(OmegaConf.structured(made))
+            n += 1
+    assert n >= 20
+
+
+def test_composing_with_a_warm_schema_cache_imports_no_plugin(tmp_path):
+    import subprocess
+    import sys
+
+    code = ("import sys\nfrom shapegrasp.api import compose_config\ncfg = compose_config(['decomp=heuristic'])\n"
+            "assert cfg.selector.plugin == 'heuristic' and cfg.decomposer_2d.gamma_start > 0\n"
+            "print('PLUGINS', sorted(m for m in sys.modules if m.count('.') == 2 and m.startswith('shapegrasp_plugins')))")
+    env = {**__import__("os").environ, "SHAPEGRASP_CACHE_DIR": str(tmp_path)}
+    first = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=120)
+    assert "PLUGINS [" in first.stdout and "coacd_2d" in first.stdout, first.stderr  # cold: imported, cached
+    second = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=120)
+    assert "PLUGINS []" in second.stdout, second.stdout + second.stderr
