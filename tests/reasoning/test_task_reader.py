@@ -177,3 +177,18 @@ def test_the_decisions_reach_the_transcript_and_an_unplaced_task_the_result(offl
     assert not any(n.lower().startswith("task not placed") for n in res.notes)
     res, _ = offline("hammer", "the red one, if you please", hammer)
     assert any(n.lower().startswith("task not placed:") for n in res.notes)
+
+
+@pytest.mark.parametrize("task,kind", [
+    ("the ladle goes back on its hook", "place"),  # the object as the subject, moved to a place
+    ("the watering can needs filling", "use"),  # an auxiliary, then the verb
+    ("the teapot is still steaming", None),  # says how it is, not what to do
+])
+def test_the_object_as_the_subject(read, task, kind):
+    assert read(task).kind == kind
+
+
+def test_a_particle_before_a_noun_phrase_is_a_preposition(read):
+    it = read("set the trowel on the bench")
+    assert it.verbs[0].verb == "set"
+    assert read("pick the trowel up by its grip").verbs[0].verb == "pick up"

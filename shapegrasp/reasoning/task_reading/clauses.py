@@ -11,6 +11,8 @@ Who acts:
   to"), or "let me/him/her/them ...";
 * the robot: an imperative ("hold ...", "please pass ...", "could you ...", "can you ...",
   "I need you to ..."), or "you" as subject;
+* the object as the subject ("the knife goes back in the drawer", "the jug needs filling"):
+  the request is the robot's, its verb the first inflected verb after the noun phrase;
 * nobody: a clause with no verb first ("the coffee is hot", "handle first"); it takes the
   agent of the clause before it when it is joined to it ("..., not the handle", "and pour").
 
@@ -22,7 +24,7 @@ particle among the next few words when the two make a verb ("pick it up" -> "pic
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 from .lexicon import VerbClasses, lemma
 
@@ -59,7 +61,7 @@ class Clause:
     verb: str | None = None  # lemma, phrasal verbs joined ("pick up")
     verb_index: int | None = None  # where the verb is in ``tokens``
     negated: bool = False
-    fragments: list[str] = field(default_factory=list)
+    subject_is_object: bool = False  # "the knife goes back ...": the object itself is the subject
 
     @property
     def text(self) -> str:
@@ -139,10 +141,32 @@ def parse_clause(clause: Clause, verbs: VerbClasses, previous: Clause | None) ->
         clause.verb = _phrasal(toks, start, verbs)
         if agent is None:
             agent = "robot"  # an imperative
+    if agent is None and clause.verb is None and start < len(toks) and toks[start] in DETERMINERS:
+        _object_as_subject(clause, toks, start, verbs)
+        agent = "robot" if clause.verb else None
     if agent is None and previous is not None and clause.link in (",", "and", "but", "or", "then"):
         agent = previous.agent  # "..., not the handle", "and pour it"
     clause.agent = agent
     return clause
+
+
+def _object_as_subject(clause: Clause, toks: list[str], start: int, verbs: VerbClasses) -> None:
+    """"the knife goes back in the drawer", "the jug needs filling": the object is the subject; the
+    verb is the first inflected verb form after it (auxiliaries skipped)."""
+    for k in range(start + 1, min(start + 6, len(toks))):
+        w = toks[k]
+        if w in (",",) or w in DETERMINERS:
+            continue
+        base = lemma(w)
+        if base == w or not verbs.is_verb(base):
+            continue
+        if base in AUX or base in ("be", "have", "need", "want", "do", "get"):
+            if k + 1 < len(toks) and _is_verb(toks[k + 1], verbs) and lemma(toks[k + 1]) != toks[k + 1]:
+                clause.verb_index, clause.verb = k + 1, _phrasal(toks, k + 1, verbs)
+            return
+        clause.verb_index, clause.verb = k, _phrasal(toks, k, verbs)
+        clause.subject_is_object = True
+        return
 
 
 def _is_verb(word: str, verbs: VerbClasses) -> bool:

@@ -129,6 +129,10 @@ class VerbClasses:
                     return VerbClass(verb, intent, f"WordNet: {sense.name()} {path} '{seed}'")
             frontiers = [[h for s in f for h in s.hypernyms() if h not in seen] for f in frontiers]
             seen.update(h for f in frontiers for h in f)
+        if " " in verb:  # a phrasal verb no sense places: its verb's class ("go back" -> "go")
+            base = self.classify(verb.split()[0])
+            if base.intent is not None:
+                return VerbClass(verb, base.intent, f"as '{base.verb}': {base.how}")
         return VerbClass(verb, None, "unknown")
 
     def is_verb(self, word: str) -> bool:

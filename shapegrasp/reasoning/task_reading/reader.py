@@ -107,6 +107,9 @@ class TaskReader:
         found: str | None = None
         for c in robot:
             vc = self.verbs.classify(c.verb)
+            if c.subject_is_object and vc.intent == "pickup" and re.search(
+                    r"\b(?:back|away|in|into|on|onto|inside)\b", c.text):
+                vc = VerbClass(vc.verb, "place", f"the object moves to a place ({vc.how})")
             r.verbs.append(vc)
             if vc.intent is not None:
                 r.decisions.append(f"verb '{c.verb}' -> {vc.intent} ({vc.how})")
