@@ -35,7 +35,7 @@ from typing import Any
 
 REPO = Path(__file__).resolve().parents[1]
 SAMPLE = REPO / "shapegrasp" / "data" / "sample"
-SLOW_OVERRIDES = ["decomposer_2d.cache=false", "decomposer_3d.cache=false"]  # real CoACD work each time
+SLOW_OPTIONS = {"decomposer_2d.cache": False, "decomposer_3d.cache": False}  # real CoACD work each time
 
 
 def sample_request(**extra: Any) -> dict[str, Any]:
@@ -127,7 +127,7 @@ def kill_mid_request(url: str, health: Callable[[], dict[str, Any]], tries: int 
         def slow(outcome: dict[str, Any] = outcome) -> None:
             with GraspClient(url, timeout=300) as c:
                 try:
-                    c.grasp(**sample_request(overrides=SLOW_OVERRIDES))
+                    c.grasp(**sample_request(options=SLOW_OPTIONS))
                     outcome["status"] = 200
                 except GraspError as exc:
                     outcome.update(status=exc.status, type=exc.type, error=str(exc))
@@ -200,6 +200,51 @@ def malformed_uploads(url: str, max_request_mb: float, max_pixels: int) -> list[
     return rows
 
 
+def folder_mb(root: Path) -> float:
+    return sum(p.stat().st_size for p in root.rglob("*") if p.is_file()) / 2**20
+
+
+def retention_run(a: argparse.Namespace, env: dict[str, str]) -> int:
+    """Sustained load with retention on: the output root's size and run count every 30 s."""
+    from shapegrasp.client import GraspClient
+    from shapegrasp.serve.process import ServiceProcess
+
+    root = a.out / "retention_runs"
+    rows: list[dict[str, Any]] = []
+    done = [0]
+    with ServiceProcess(workers=a.workers, output_root=root, cwd=REPO, env=env, log_path=a.out / "retention.log",
+                        args=["--keep-runs", str(a.keep_runs), "--log-level", "warning"]) as svc:
+        stop = time.monotonic() + 60 * a.retention_minutes
+
+        def client_loop() -> None:
+            with GraspClient(svc.url, timeout=120) as c:
+                while time.monotonic() < stop:
+                    c.grasp(**sample_request())
+                    done[0] += 1
+
+        threads = [threading.Thread(target=client_loop) for _ in range(2)]
+        for th in threads:
+            th.start()
+        t0 = time.monotonic()
+        while any(th.is_alive() for th in threads):
+            time.sleep(min(30.0, max(0.1, stop - time.monotonic())))
+            runs = [d for day in root.iterdir() if day.is_dir() and not day.name.startswith(".") for d in day.iterdir()]
+            rows.append({"t_s": round(time.monotonic() - t0), "requests": done[0], "run_dirs": len(runs),
+                         "mb": round(folder_mb(root), 2), "disk": svc.health()["disk"]})
+        for th in threads:
+            th.join()
+    lines = [f"Retention: {a.retention_minutes:g} min of requests from 2 clients, --keep-runs {a.keep_runs}, "
+             f"{a.workers} workers", "", "| t | requests so far | run dirs | output root MB | removed |",
+             "|---|---|---|---|---|"]
+    lines += [f"| {r['t_s']} s | {r['requests']} | {r['run_dirs']} | {r['mb']} | {r['disk']['runs_removed']} |"
+              for r in rows]
+    text = "\n".join(lines)
+    print(text)
+    (a.out / "bench_service_retention.md").write_text(text + "\n")
+    flat = all(r["run_dirs"] <= a.keep_runs for r in rows)
+    return 0 if flat and not svc.leftovers else 1
+
+
 def tables(report: dict[str, Any]) -> str:
     cli = report["cli"]
     lines = [f"Grasp service, bundled sample (320x240), {report['workers']} workers, {report['machine']}", "",
@@ -228,7 +273,7 @@ def main(argv: list[str] | None = None) -> int:
 
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--workers", type=int, default=2)
-    p.add_argument("--levels", default="1,2,4", help="concurrent clients per level")
+    p.add_argument("--levels", default="1,2,4,8", help="concurrent clients per level")
     p.add_argument("--requests", type=int, default=16, help="requests per level")
     p.add_argument("--cli-runs", type=int, default=3)
     p.add_argument("--time-limit", type=float, default=300.0, help="seconds for all load levels together")
@@ -236,18 +281,24 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--max-pixels", type=int, default=25_000_000)
     p.add_argument("--out", type=Path, default=REPO / "outputs" / "bench_service")
     p.add_argument("--quick", action="store_true", help="1 and 2 clients, 3 requests each, 1 CLI run")
+    p.add_argument("--retention-minutes", type=float, default=0.0, help=(
+        "instead of the load levels and faults: this many minutes of back-to-back requests from 2 clients "
+        "with --keep-runs, sampling the output root's size every 30 s (does retention hold the disk flat?)"))
+    p.add_argument("--keep-runs", type=int, default=50, help="the service's --keep-runs for --retention-minutes")
     a = p.parse_args(argv)
     if a.quick:
         a.levels, a.requests, a.cli_runs = "1,2", 3, 1
     a.out.mkdir(parents=True, exist_ok=True)
     env = {**os.environ, "SHAPEGRASP_CACHE_DIR": str(a.out / "cache")}
+    if a.retention_minutes:
+        return retention_run(a, env)
     load = os.getloadavg()
     report: dict[str, Any] = {"workers": a.workers, "machine": f"{os.cpu_count()} CPUs, load {load[0]:.1f} at start"}
     report["cli"] = cli_baseline(a.cli_runs, env) if a.cli_runs else None
     t0 = time.perf_counter()
     with ServiceProcess(workers=a.workers, output_root=a.out / "runs", cwd=REPO, env=env,
                         args=["--max-request-mb", str(a.max_request_mb), "--max-pixels", str(a.max_pixels),
-                              "--log-level", "warning"]) as svc:
+                              "--log-level", "warning", *(f"--allow-option={k}" for k in SLOW_OPTIONS)]) as svc:
         report["startup_s"] = time.perf_counter() - t0
         deadline = time.monotonic() + a.time_limit
         report["load"] = [load_level(svc.url, int(c), a.requests, deadline) for c in a.levels.split(",")]

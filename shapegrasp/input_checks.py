@@ -91,13 +91,14 @@ def check_depth_dtype(dtype: np.dtype, where: str) -> None:
 
 
 def check_depth_values(depth_m: np.ndarray, scale: float, where: str) -> None:
-    """Refuse a depth image with no valid reading, or whose readings (after ``scale`` metres per
-    unit) no depth camera gives: the wrong ``depth_scale`` is the usual cause."""
+    """Refuse a depth image whose readings (after ``scale`` metres per unit) no depth camera
+    gives: the wrong ``depth_scale`` is the usual cause. A frame with no valid reading at all
+    passes (the pipeline then works from the 2D mask alone and says so)."""
     import numpy as np
 
     valid = depth_m[np.isfinite(depth_m)]
     if valid.size == 0:
-        raise InputError(f"{where} has no valid reading (every pixel is 0, NaN or negative)")
+        return
     median = float(np.median(valid))
     lo, hi = DEPTH_RANGE_M
     if not lo <= median <= hi:

@@ -46,12 +46,12 @@ class ServiceProcess:
 
     def __init__(self, *, workers: int = 2, output_root: Path, args: Sequence[str] = (),
                  env: dict[str, str] | None = None, cwd: Path | None = None, start_timeout_s: float = 240.0,
-                 host: str = "127.0.0.1") -> None:
+                 host: str = "127.0.0.1", log_path: Path | None = None) -> None:
         self.host, self.port = host, free_port(host)
         self.url = f"http://{host}:{self.port}"
         self.output_root = Path(output_root).resolve()
         self.output_root.mkdir(parents=True, exist_ok=True)
-        self.log_path = self.output_root / "service.log"
+        self.log_path = Path(log_path) if log_path is not None else self.output_root / "service.log"
         self.cmd = [sys.executable, "-m", "shapegrasp.serve", "--host", host, "--port", str(self.port),
                     "--workers", str(workers), "--output-root", str(self.output_root), *args]
         self.env = {**os.environ, **(env or {})}
@@ -82,7 +82,7 @@ class ServiceProcess:
                                        + self.log_tail())
                 try:
                     health = httpx.get(f"{self.url}/health", timeout=2.0).json()
-                    if health.get("status") == "ok":
+                    if health.get("workers") and health.get("ready") == health.get("workers"):  # disk aside
                         self.note_workers(health)
                         return
                 except (httpx.HTTPError, ValueError):

@@ -6,17 +6,26 @@ from __future__ import annotations
 import signal
 
 import pytest
-from serve_helpers import FAKE_KEY, FAKE_KEY_VAR, HERE, LIMIT_MB, MAX_PIXELS, REPO
+from serve_helpers import FAKE_KEY, FAKE_KEY_VAR, HERE, LIMIT_MB, MAX_PIXELS, REPO, Tripwire
 
 from shapegrasp.serve.process import ServiceProcess
 
 
 @pytest.fixture(scope="package")
-def service(tmp_path_factory):
+def tripwire():
+    wire = Tripwire()
+    try:
+        yield wire
+    finally:
+        wire.close()
+
+
+@pytest.fixture(scope="package")
+def service(tmp_path_factory, tripwire):
     root = tmp_path_factory.mktemp("serve")
     svc = ServiceProcess(
         workers=2, output_root=root / "runs", cwd=REPO,
-        env={"SHAPEGRASP_CACHE_DIR": str(root / "cache"), FAKE_KEY_VAR: FAKE_KEY},
+        env={"SHAPEGRASP_CACHE_DIR": str(root / "cache"), FAKE_KEY_VAR: FAKE_KEY, **tripwire.env()},
         args=["--max-request-mb", str(LIMIT_MB), "--max-pixels", str(MAX_PIXELS), "--request-timeout-s", "120",
               "--warmup", "sample", "--log-level", "warning",
               "--override", f"plugins.paths=[{HERE / 'plugins'}]",

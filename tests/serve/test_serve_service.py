@@ -146,7 +146,7 @@ def test_bad_uploads_get_the_clis_one_line_message(client, tmp_path):
     err = _expect_error(client, 422, depth=wrong_dtype)
     assert str(err) == f"error in stage 'scene': {_reader_message(tmp_path, 'depth', 'depth.npy', wrong_dtype)}"
 
-    small = cv2.imencode(".png", np.full((100, 120), 600, np.uint16))[1].tobytes()
+    small = cv2.imencode(".png", np.full((100, 120), 600, np.uint16))[1].tobytes()  # plausible mm
     err = _expect_error(client, 422, depth=small)
     assert "image size mismatch" in str(err)
 

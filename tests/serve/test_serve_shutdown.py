@@ -27,7 +27,8 @@ def test_recycling_timeout_and_stop(tmp_path):
                          env={"SHAPEGRASP_CACHE_DIR": str(tmp_path / "cache")},
                          args=["--warmup", "imports", "--recycle-after", "2", "--request-timeout-s", "4",
                                "--override", f"plugins.paths=[{HERE / 'plugins'}]",
-                               "--override", "plugins.modules=[service_test_segmenters]"])
+                               "--override", "plugins.modules=[service_test_segmenters]",
+                               "--allow-option", "segmenter.plugin"])
     svc.start()
     pids: set[int] = set()
     try:
