@@ -84,7 +84,9 @@ class Pipeline:
             t0 = time.perf_counter()
             try:
                 returned = stage.run(**kwargs)
-                result.artifacts.update(stage.collect_outputs(returned, slot))
+                outputs = stage.collect_outputs(returned, slot)
+                result.artifacts.update(outputs)
+                result.artifacts.update({k: v for k, v in stage.amend(kwargs, outputs).items() if k in kwargs})
             except ValidationError as exc:
                 # An artifact's validator rejected what the stage built from its input.
                 err = exc.errors()[0]

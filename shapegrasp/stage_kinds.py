@@ -52,12 +52,13 @@ class Stage(Plugin):
     def __init_subclass__(cls, **kw: Any) -> None:
         super().__init_subclass__(**kw)
         run = cls.__dict__.get("run")
-        if run is not None and cls.inputs:
-            params = inspect.signature(run).parameters
-            has_kwargs = any(p.kind is p.VAR_KEYWORD for p in params.values())
-            missing = [n for n in cls.inputs if n not in params]
-            if missing and not has_kwargs:
-                raise TypeError(f"{cls.__qualname__}.run does not accept declared input(s) {missing}")
+        if run is not None and not getattr(run, "__isabstractmethod__", False):
+            check_run_signature(cls, run)
+
+    def amend(self, inputs: dict[str, Any], outputs: dict[str, Any]) -> dict[str, Any]:
+        """Artifacts among this stage's inputs that it hands on revised (name -> new artifact),
+        after it ran; the DAG replaces them for the stages that follow. None by default."""
+        return {}
 
     def collect_outputs(self, returned: Any, slot: str) -> dict[str, Any]:
         """Normalise and type-check what ``run`` returned."""
@@ -80,6 +81,26 @@ class Stage(Plugin):
             return None
         self.context.run_dir.mkdir(parents=True, exist_ok=True)
         return self.context.run_dir / filename
+
+
+def check_run_signature(cls: type, run: Any) -> None:
+    """A stage's ``run`` must take each declared input by name and require nothing else: a
+    plugin that does not is the plugin's error (a PluginError naming its class), at import."""
+    from .errors import PluginError
+
+    params = [p for p in list(inspect.signature(run).parameters.values())[1:]]  # without self
+    names = {p.name for p in params if p.kind in (p.POSITIONAL_OR_KEYWORD, p.KEYWORD_ONLY)}
+    has_kwargs = any(p.kind is p.VAR_KEYWORD for p in params)
+    missing = [n for n in cls.inputs if n not in names and not has_kwargs]
+    extra = [p.name for p in params if p.default is p.empty and p.name not in cls.inputs
+             and p.kind in (p.POSITIONAL_OR_KEYWORD, p.KEYWORD_ONLY, p.POSITIONAL_ONLY)]
+    if missing or extra:
+        why = "; ".join(filter(None, [f"does not take its declared input(s) {', '.join(missing)}" if missing else "",
+                                      f"requires {', '.join(extra)}, which {'is' if len(extra) == 1 else 'are'} "
+                                      f"not declared inputs" if extra else ""]))
+        want = ", ".join(["self", *cls.inputs])
+        raise PluginError(f"plugin class {cls.__module__}.{cls.__qualname__}: run() {why}; a {cls.kind or 'stage'} "
+                          f"stage's run takes its inputs by name: def run({want})")
 
 
 class SceneSource(Stage):
@@ -155,6 +176,16 @@ class Reasoner(Stage):
     kind: ClassVar[str] = "reasoner"
     inputs: ClassVar[dict[str, type]] = {"observation": Observation, "graph": ShapeGraph}
     outputs: ClassVar[dict[str, type]] = {"reasoning": PartReasoning}
+
+    def amend(self, inputs: dict[str, Any], outputs: dict[str, Any]) -> dict[str, Any]:
+        """The graph handed on with each node's label set from the reasoning (planners and
+        result.json see labelled nodes; the graph stage's own artifact is left as it was)."""
+        graph, reasoning = inputs.get("graph"), outputs.get("reasoning")
+        labels = dict(getattr(reasoning, "labels", None) or {})
+        if graph is None or not labels:
+            return {}
+        nodes = [n.model_copy(update={"label": labels.get(n.id, n.label)}) for n in graph.nodes]
+        return {"graph": graph.model_copy(update={"nodes": nodes})}
 
 
 class GraspPlanner(Stage):

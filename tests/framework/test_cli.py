@@ -225,3 +225,50 @@ def test_an_argument_that_is_not_an_override_is_one_line_and_exit_2(run_cli, arg
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("error: cannot read the argument") and repr(arg) in lines[0]
     assert "Traceback" not in proc.stderr
+
+
+@pytest.mark.parametrize("signature,needle", [
+    ("def run(self, obs)", "run() does not take its declared input(s) observation"),
+    ("def run(self, observation, threshold)", "run() requires threshold, which is not declared inputs"),
+])
+def test_a_plugin_whose_run_does_not_fit_its_inputs_is_named_as_the_plugins_error(run_cli, tmp_path, signature,
+                                                                                   needle):
+    plugin_dir = tmp_path / "bad_plugins"
+    plugin_dir.mkdir()
+    (plugin_dir / "bad_segmenter.py").write_text(textwrap.dedent(f"""
+        from shapegrasp.registry import register
+        from shapegrasp.stage_kinds import Segmenter
+
+        @register("bad_segmenter")
+        class BadSegmenter(Segmenter):
+            {signature}:
+                return None
+    """))
+    proc = run_cli(f"plugins.paths=[{plugin_dir}]", "plugins.modules=[bad_segmenter]", "print_dag=true")
+    assert proc.returncode == 2, proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and "plugin class bad_segmenter.BadSegmenter" in lines[0] and needle in lines[0]
+    assert "internal error" not in lines[0]
+
+
+@pytest.mark.parametrize("args,needle", [
+    (["decomposer_2d.gamma_strat=0.1"], "did you mean decomposer_2d.gamma_start"),
+    (["+selector.omga=3"], "no parameter 'omga'; did you mean omega?"),
+    (["decomposer_2d.gamma_start=abc"], "invalid value 'abc' for 'decomposer_2d.gamma_start'"),
+    (["llm.api_key=sk-live-abcdefgh12345"], "never put a secret in the config"),
+    (["llm=gpt4", "+llm.api_key=sk-live-abcdefgh12345"], "never put a secret in the config"),
+])
+def test_unknown_keys_wrong_values_and_secrets_are_one_line_exit_2_without_the_secret(run_cli, args, needle):
+    proc = run_cli(*args, env={"OPENAI_API_KEY": "sk-test-not-real"})
+    assert proc.returncode == 2, proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and needle in lines[0], proc.stderr
+    assert "sk-live" not in proc.stderr + proc.stdout
+
+
+@pytest.mark.parametrize("run_dir", ["/proc/x", "/etc/passwd/x", "/dev/null/run"])
+def test_a_run_dir_that_cannot_be_written_is_one_line_exit_2(run_cli, run_dir):
+    proc = run_cli(run_dir=Path(run_dir))
+    assert proc.returncode == 2, proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("error: cannot write the run directory") and run_dir in lines[0]

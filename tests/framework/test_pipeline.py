@@ -96,10 +96,27 @@ def test_artifact_validation_error_becomes_input_error_tagged_with_stage(ctx):
 
 
 def test_run_signature_is_checked_against_declared_inputs():
-    with pytest.raises(TypeError, match="does not accept declared input"):
+    from shapegrasp.errors import PluginError
+
+    with pytest.raises(PluginError, match=r"Bad: run\(\) does not take its declared input\(s\) a; "
+                                          r"requires other, which is not declared inputs"):
         class Bad(Stage):
             inputs: ClassVar = {"a": Number}
             outputs: ClassVar = {"b": Number}
 
             def run(self, other):
                 return None
+
+    class Fine(Stage):  # extra parameters with defaults, or **inputs, are fine
+        inputs: ClassVar = {"a": Number}
+        outputs: ClassVar = {"b": Number}
+
+        def run(self, a, scale=2):
+            return None
+
+    class AlsoFine(Stage):
+        inputs: ClassVar = {"a": Number}
+        outputs: ClassVar = {"b": Number}
+
+        def run(self, **inputs):
+            return None
