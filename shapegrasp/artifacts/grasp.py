@@ -7,7 +7,7 @@ from .base import Artifact
 
 
 class GraspPose(Artifact):
-    """A top-down grasp on one node.
+    """A grasp on one node (top-down by the paper's planner; any approach with planner=six_dof).
 
     ``rotation_camera`` is the 3x3 rotation (row-major) of the gripper frame in the
     camera frame: its z axis is the approach direction, its x axis the closing direction
@@ -33,6 +33,21 @@ class GraspPose(Artifact):
     alternatives: list["GraspPose"] = []
     tried: list[dict[str, Any]] = []  # nodes tried before this one (fallback), with the reason
     notes: list[str] = []
+    # 6-DoF candidates (planner=six_dof): how this grasp was made ("top_down", "normal_cone",
+    # "camera_side"), the approach direction (= rotation_camera's z column, into the object), its
+    # score (0..1, higher is better; None: not scored) with the terms it came from, and the other
+    # ranked candidates on the same node, best first (this grasp is rank 1): an executor tries
+    # this grasp, then ``candidates`` in order, then ``alternatives`` (the next nodes), each with
+    # its own ``candidates``
+    strategy: str = "top_down"
+    approach_camera: tuple[float, float, float] | None = None
+    score: float | None = None
+    score_terms: dict[str, Any] = {}
+    candidates: list["GraspPose"] = []
+
+    def model_post_init(self, __context: Any) -> None:
+        if self.approach_camera is None and len(self.rotation_camera) == 3:
+            self.approach_camera = tuple(float(row[2]) for row in self.rotation_camera)  # the z column
 
     def result_fields(self) -> dict[str, Any]:
         return {"grasp": self.model_dump()}
