@@ -40,7 +40,7 @@ def check_operator_overrides(overrides: list[str]) -> str | None:
     """The CLI's one-line message for overrides that do not compose (``llm=gtp4``) or that name
     an experiment by path, or None: checked here so that a typo fails at once, not in every
     worker's warm-up."""
-    from ..api import compose_config
+    from ..api import Session
     from ..cli import unknown_group_option
     from ..conf_dir import CONF_DIR
     from ..errors import ConfigError
@@ -52,7 +52,7 @@ def check_operator_overrides(overrides: list[str]) -> str | None:
     if (problem := unknown_group_option(list(overrides), [CONF_DIR])) is not None:
         return problem
     try:
-        compose_config([SCENE, *overrides])
+        Session([SCENE, *overrides]).config
     except ConfigError as exc:
         return str(exc)
     return None

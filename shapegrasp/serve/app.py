@@ -197,11 +197,11 @@ def create_app(settings: ServiceSettings | None = None, options: RequestOptions 
 
 def request_options_for(settings: ServiceSettings) -> RequestOptions:
     """The allowlist for the operator's config (composed here once, as each worker will)."""
-    from ..api import compose_config
+    from ..api import Session
     from ..conf_dir import CONF_DIR
     from .worker import SCENE
 
-    return RequestOptions.for_config(settings.option_keys, compose_config([SCENE, *settings.overrides]), CONF_DIR)
+    return RequestOptions.for_config(settings.option_keys, Session([SCENE, *settings.overrides]).config, CONF_DIR)
 
 
 def _pictures(run_dir: Path) -> dict[str, str]:

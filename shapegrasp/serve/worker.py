@@ -3,21 +3,20 @@ across requests, one request at a time.
 
 A worker is started by :mod:`.pool` with :func:`init_worker` and :func:`warm_up`; then each
 request is one :func:`handle` call with a picklable job dict (file paths in the request's
-run dir, the fields, the overrides). Configs are composed once per override tuple and
-copied per request; one :class:`~shapegrasp.api.Components` per process keeps the LLM
-backend warm and is closed when the worker exits. ``handle`` never raises for a problem of
+run dir, the fields, the request's allowed choices and values). One
+:class:`~shapegrasp.api.Session` per process holds the operator's config (composed once per
+set of choices, copied per request), the loaded plugins and the warm LLM backend; it is
+closed when the worker exits. ``handle`` never raises for a problem of
 the request: it returns ``{"ok": False, ...}`` with the CLI's one-line message.
 """
 from __future__ import annotations
 
-import copy
 import errno
 import os
 import signal
 import tempfile
 import time
 import traceback
-from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -33,12 +32,14 @@ def init_worker(base_overrides: list[str], warmup: str, parent_pid: int | None =
     """Process initializer: remember the operator's overrides; Ctrl-C goes to the server only;
     the worker exits when the server process is gone (also after its kill -9)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    _STATE.update(base=list(base_overrides), warmup=warmup, components=None)
+    from ..api import Session
+
+    _STATE.update(session=Session([SCENE, *base_overrides]), warmup=warmup)
     if parent_pid:
         follow_parent(parent_pid)
     import multiprocessing.util
 
-    multiprocessing.util.Finalize(None, _close_components, exitpriority=10)
+    multiprocessing.util.Finalize(None, _close_session, exitpriority=10)
 
 
 def follow_parent(parent_pid: int, every_s: float = PARENT_POLL_S) -> None:
@@ -58,27 +59,20 @@ def follow_parent(parent_pid: int, every_s: float = PARENT_POLL_S) -> None:
     threading.Thread(target=watch, name="follow-parent", daemon=True).start()
 
 
-def _components() -> Any:
-    if _STATE.get("components") is None:
-        from ..api import Components
+def session() -> Any:
+    """This worker's :class:`~shapegrasp.api.Session`: the operator's config (composed once per
+    set of request choices), the plugins loaded, the components (the LLM backend) kept warm."""
+    if "session" not in _STATE:  # handle() called outside a pool (a test, a script)
+        from ..api import Session
 
-        _STATE["components"] = Components()
-    return _STATE["components"]
-
-
-def _close_components() -> None:
-    comps = _STATE.pop("components", None)
-    if comps is not None:
-        comps.close()
+        _STATE["session"] = Session([SCENE])
+    return _STATE["session"]
 
 
-@lru_cache(maxsize=32)
-def composed(overrides: tuple[str, ...]) -> Any:
-    """The config for ``scene=rgbd`` + ``overrides``, composed once per tuple (a ConfigError
-    for bad overrides is not cached)."""
-    from ..api import compose_config
-
-    return compose_config([SCENE, *overrides])
+def _close_session() -> None:
+    sess = _STATE.pop("session", None)
+    if sess is not None:
+        sess.close()
 
 
 def sample_dir() -> Path:
@@ -100,16 +94,8 @@ def warm_up() -> dict[str, Any]:
             importlib.import_module(name)
         except ImportError:  # an optional library; the stage that needs it says so
             pass
-    base = tuple(_STATE.get("base", ()))
-    cfg = composed(base)
-    from ..registry import load_external_plugins, registry
-
-    plugins = cfg.get("plugins") or {}
-    load_external_plugins(modules=list(plugins.get("modules") or []), paths=list(plugins.get("paths") or []))
-    for slot, kind in cfg.pipeline.items():
-        node = cfg.get(slot)
-        if node is not None and str(node.get("plugin", "none")) != "none" and slot != "scene":
-            registry(str(kind)).get(str(node.plugin))
+    cfg = session().config
+    session().load_plugins(cfg)
     ran_sample = False
     if _STATE.get("warmup") == "sample" and str(cfg.llm.get("plugin")) == "offline":
         import json
@@ -131,9 +117,8 @@ def warm_up() -> dict[str, Any]:
 def request_config(job: dict[str, Any]) -> Any:
     """The operator's config with this request's allowed choices (composed once per choice
     tuple, then copied), its parameter values and its files and fields."""
-    base = tuple(_STATE.get("base", ()))
-    cfg = copy.deepcopy(composed((*base, *job.get("choices", ()))))
-    check_fixed_sections(cfg, composed(base), job.get("choices", ()))
+    cfg = session().compose(job.get("choices", ()))
+    check_fixed_sections(cfg, session().config, job.get("choices", ()))
     for key, value in (job.get("values") or {}).items():
         set_option(cfg, key, value)
     scene = cfg.scene
@@ -187,9 +172,8 @@ def handle(job: dict[str, Any]) -> dict[str, Any]:
     """Run one request into ``job["run_dir"]``; the result or a one-line error, secrets scrubbed."""
     from omegaconf import OmegaConf
 
-    from ..api import run_pipeline
-    from ..errors import ShapeGraspError
     from ..atomic_io import write_json_atomic
+    from ..errors import ShapeGraspError
     from .public_paths import public_paths
     from .redaction import env_secret_values, scrub_json, scrub_text
 
@@ -202,7 +186,7 @@ def handle(job: dict[str, Any]) -> dict[str, Any]:
         secrets = env_secret_values(container)
         run_dir.mkdir(parents=True, exist_ok=True)
         (run_dir / "config.yaml").write_text(scrub_text(OmegaConf.to_yaml(cfg), secrets), encoding="utf-8")
-        out = run_pipeline(cfg, run_dir, write_pictures=bool(job.get("pictures")), components=_components())
+        out = session().run(cfg, run_dir, write_pictures=bool(job.get("pictures")))
         result = public_paths(scrub_json(out.result, secrets), run_dir)
         if (run_dir / "result.json").is_file():  # the run dir moves when published: its paths too
             write_json_atomic(run_dir / "result.json", result)
