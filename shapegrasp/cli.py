@@ -174,7 +174,10 @@ def main() -> None:
 
         print(help_text(CONF_DIR))
         sys.exit(0)
-    problem = override_syntax_error(args) or unknown_group_option(args, _search_dirs(args))
+    from .input_checks import experiment_problem
+
+    dirs = _search_dirs(args)
+    problem = override_syntax_error(args) or experiment_problem(args, dirs) or unknown_group_option(args, dirs)
     if problem is not None:
         print(f"error: {scrub(problem, args)}", file=sys.stderr)
         sys.exit(EXIT_USER_ERROR)
