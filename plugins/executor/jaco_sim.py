@@ -2,12 +2,12 @@
 from __future__ import annotations
 
 import logging
-from typing import Any, ClassVar
+from typing import Any, ClassVar, Literal
 
 import numpy as np
 from pydantic import Field
 
-from shapegrasp.artifacts import ExecutionOutcome, GraspPose, Observation
+from shapegrasp.artifacts import ExecutionOutcome, GraspPose, ObjectMask, Observation
 from shapegrasp.errors import InputError
 from shapegrasp.registry import register
 from shapegrasp.sim.handle import SimulationHandle
@@ -36,9 +36,17 @@ def grasp_matrix(grasp: GraspPose, observation: Observation) -> np.ndarray:
 class JacoSim(Executor):
     """Kinova Jaco 2 (j2n6s300) in SAPIEN: from home to a pre-grasp above the pose, descend, close, lift, hold.
 
-    The arm starts at its home configuration and moves to the pre-grasp (IK) on a
-    minimum-jerk joint trajectory within its joint velocity limits; an arm or hand link
-    touching the object or the table on the way is a recorded failure.
+    The arm starts at its home configuration. With ``motion: planned`` (the default) its path
+    is planned in the scene the camera saw (:mod:`shapegrasp.sim.arm_plan`): the observed depth
+    back-projected to columns on the observed table, the arm's URDF collision shapes; OMPL's
+    RRTConnect from home to the pre-grasp, the straight descent and lift checked state by
+    state, and the arm follows the planned joint path (minimum-jerk timing within the joint
+    velocity limits). A grasp whose path cannot be planned gives way to the planner's next
+    candidate on the same part (``GraspPose.candidates``), then to the next part
+    (``alternatives``, each with its candidates); ``tried`` lists every grasp passed over
+    and why. ``motion: direct``: the straight joint-space move from home, no collision model.
+    An arm or hand link touching the object, a neighbour or the table on the way is a
+    recorded failure.
 
     ``success``: the object rose at least ``success_rise_m`` and the hand still touches it at
     the end (the lenient figure). ``pinched``: at the end of the hold the object is pressed
@@ -49,7 +57,8 @@ class JacoSim(Executor):
     """
 
     inputs: ClassVar[dict[str, type]] = {"observation": Observation, "grasp": GraspPose,
-                                         "simulation": SimulationHandle}
+                                         "simulation": SimulationHandle, "mask": ObjectMask}
+    optional_inputs: ClassVar[frozenset[str]] = frozenset({"mask"})
     input_hints: ClassVar[dict[str, str]] = {
         "simulation": "the simulated Jaco needs the simulated scene: add scene=sim"}
 
@@ -74,46 +83,103 @@ class JacoSim(Executor):
         retries: int = Field(0, ge=0, le=5, description=(
             "after a failed lift, try the planner's next feasible grasps (GraspPose.alternatives, the next "
             "nodes of the ranking) up to this many times; every attempt is recorded in 'attempts'"))
+        motion: Literal["planned", "direct"] = Field("planned", description=(
+            "planned: the arm's path is planned around the observed scene (OMPL RRTConnect home -> pre-grasp, "
+            "python-fcl checks against the depth back-projected, shapegrasp/sim/arm_plan.py), and a grasp "
+            "whose path cannot be planned gives way to the next candidate, then the next part; direct: "
+            "straight joint-space move from home, no collision model"))
+        plan_time_s: float = Field(1.0, gt=0, le=30, description="time limit of one home -> pre-grasp plan, s")
+        collision_voxel_m: float = Field(0.01, gt=0.002, le=0.05, description=(
+            "size of the observed scene's columns (the depth back-projected, one per square of the table), m"))
+        collision_margin_m: float = Field(0.01, ge=0, le=0.05, description=(
+            "clearance the arm keeps from the observed scene and the table, m"))
+        hand_margin_m: float = Field(0.0, ge=0, le=0.05, description=(
+            "clearance the hand keeps from the neighbours (what is off the object's mask) on the descent "
+            "and lift, m"))
+        mask_margin_px: int = Field(4, ge=0, le=30, description=(
+            "pixels around the object's mask left out of the neighbours (stereo depth smears at edges)"))
 
-    def run(self, observation: Observation, grasp: GraspPose, simulation: SimulationHandle) -> ExecutionOutcome:
+    def run(self, observation: Observation, grasp: GraspPose, simulation: SimulationHandle,
+            mask: ObjectMask | None = None) -> ExecutionOutcome:
         p = self.params
         if not grasp.feasible and not p.attempt_infeasible:
             return ExecutionOutcome(executor="jaco_sim", attempted=False, success=False,
                                     reason="the planner marked the grasp infeasible (part wider than the gripper)")
-        plan = [grasp, *grasp.alternatives[:p.retries]]
+        planner = None
+        if p.motion == "planned":
+            from shapegrasp.sim.arm_plan import ArmPlanner, MotionConfig
+
+            try:
+                planner = ArmPlanner(simulation, observation, None if mask is None else mask.mask,
+                                     MotionConfig.from_params(p))
+            except ValueError as exc:
+                raise InputError(f"executor jaco_sim cannot plan the arm's path: {exc}") from None
+        parts = [grasp, *grasp.alternatives]
         outcomes: list[ExecutionOutcome] = []
-        for k, g in enumerate(plan):
-            name = "lift.gif" if k == 0 else f"lift_{k + 1}.gif"
-            outcomes.append(self._attempt(observation, g, simulation,
-                                          gif=self.picture_path(name) if p.gif_frames > 0 else None))
-            if outcomes[-1].success:
+        done: list[GraspPose] = []
+        tried: list[dict[str, Any]] = []
+        for k, part in enumerate(parts):
+            if len(outcomes) > p.retries or (outcomes and outcomes[-1].success):
                 break
-        final = outcomes[-1]
-        if len(plan) > 1 or p.retries:
+            if planner is None and k > p.retries:
+                break
+            for rank, g in enumerate([part, *part.candidates] if planner is not None else [part], start=1):
+                name = "lift.gif" if not outcomes else f"lift_{len(outcomes) + 1}.gif"
+                out, why = self._attempt(observation, g, simulation, planner,
+                                         gif=self.picture_path(name) if p.gif_frames > 0 else None)
+                if out is None:  # no path: the next candidate, then the next part
+                    tried.append({"node_id": g.node_id, "label": g.label, "candidate": rank,
+                                  "strategy": g.strategy, "reason": why})
+                    continue
+                outcomes.append(out)
+                done.append(g)
+                break
+        if not outcomes:
+            final = ExecutionOutcome(executor="jaco_sim", attempted=False, success=False,
+                                     reason=f"no grasp could be planned ({len(tried)} tried): "
+                                            f"{tried[0]['reason'] if tried else 'no grasp'}",
+                                     details={"cause": "no plan", "motion": planner.summary if planner else {}})
+        else:
+            final = outcomes[-1]
+        final.tried = tried
+        if len(outcomes) > 1 or p.retries or tried:
             final.attempts = [{"attempt": i + 1, "node_id": g.node_id, "label": g.label, "success": o.success,
                                "attempted": o.attempted, "reason": o.reason, "lift_height_m": o.lift_height_m,
-                               "pad_parts": o.pad_parts, "pinched": o.pinched, "touched_parts": o.touched_parts}
-                              for i, (g, o) in enumerate(zip(plan, outcomes))]
+                               "pad_parts": o.pad_parts, "pinched": o.pinched, "touched_parts": o.touched_parts,
+                               "cause": o.details.get("cause"),
+                               "neighbours_moved_m": o.details.get("neighbours_moved_m")}
+                              for i, (g, o) in enumerate(zip(done, outcomes))]
             if len(outcomes) > 1:
-                final.reason = (f"attempt {len(outcomes)} of {len(plan)} (node {plan[len(outcomes) - 1].node_id}): "
-                                f"{final.reason}")
+                final.reason = f"attempt {len(outcomes)} (node {done[-1].node_id}): {final.reason}"
         return final
 
     def _attempt(self, observation: Observation, grasp: GraspPose, simulation: SimulationHandle,
-                 gif: Any) -> ExecutionOutcome:
-        """One grasp-and-lift in a world rebuilt as observed (the retries start from the observed state)."""
+                 planner: Any, gif: Any) -> tuple[ExecutionOutcome | None, str]:
+        """One grasp-and-lift in a world rebuilt as observed (the retries start from the observed state);
+        (None, why) when ``planner`` finds no collision-free path for it."""
+        from shapegrasp.sim.arm_plan import trajectory
         from shapegrasp.sim.episode import EpisodeConfig, run_episode
 
         p = self.params
         T = grasp_matrix(grasp, observation)
         accepted = list(simulation.accepted_parts)
         cfg = EpisodeConfig.from_params(p, frames=p.gif_frames if gif is not None else 0)
+        planned, motion = None, {}
+        if planner is not None:
+            if not np.all(np.isfinite(T)):
+                return None, "grasp pose is not finite"
+            planned, why, stats = planner.plan(T, cfg, simulation.seed)
+            motion = {**planner.summary, **{k: v for k, v in stats.items() if k != "target"}}
+            log.info("jaco_sim: node %s (%s) planned in %.3f s: %s", grasp.node_id, grasp.strategy,
+                     stats["plan_s"], why or "ok")
+            if planned is None:
+                return None, why
         try:
-            res = run_episode(simulation, T, cfg, render_frames=gif is not None)
+            res = run_episode(simulation, T, cfg, render_frames=gif is not None, planned=planned)
         except RuntimeError as exc:  # SAPIEN/PhysX raise RuntimeError; record, do not crash the run
             log.warning("jaco_sim: simulator error: %s", exc)
             return ExecutionOutcome(executor="jaco_sim", attempted=False, success=False,
-                                    reason=f"simulator error: {exc}")
+                                    reason=f"simulator error: {exc}", details={"cause": "simulator error"}), ""
         artifacts: dict[str, str] = {}
         if gif is not None and res.frames:
             import imageio
@@ -121,6 +187,8 @@ class JacoSim(Executor):
             imageio.mimsave(gif, res.frames, duration=0.25, loop=0)
             artifacts["lift_gif"] = gif.name
         details = dict(res.details)
+        if motion:
+            details["motion"] = {**motion, **details.get("motion", {})}
         details.update({"parts_in_hand_at_end": res.parts_in_hand_at_end, "accepted_parts": accepted,
                         "touched_accepted_part": bool(set(res.touched_parts) & set(accepted)),
                         "grasp_world": T.round(5).tolist(), "grasp_feasible": grasp.feasible})
@@ -129,4 +197,5 @@ class JacoSim(Executor):
         return ExecutionOutcome(executor="jaco_sim", attempted=res.attempted, success=res.success,
                                 lift_height_m=round(float(res.lift_height_m), 4),
                                 touched_parts=res.touched_parts, reason=res.reason, artifacts=artifacts,
-                                details=details, pad_parts=res.pad_parts, pinched=pinched)
+                                details=details, pad_parts=res.pad_parts, pinched=pinched,
+                                trajectory=trajectory(planned, cfg) if planned is not None else {}), ""

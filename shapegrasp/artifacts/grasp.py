@@ -69,6 +69,10 @@ class ExecutionOutcome(Artifact):
     # the fields above are the last attempt's
     attempts: list[dict[str, Any]] = []
     reason: str = ""
+    # grasps passed over before the one tried (node, candidate rank, strategy, why: no collision-free path)
+    tried: list[dict[str, Any]] = []
+    # the joint trajectory the arm followed (planned motion): joint names, phases with waypoints and durations
+    trajectory: dict[str, Any] = {}
     artifacts: dict[str, str] = {}  # file names written into the run dir (frames, GIF)
     details: dict[str, Any] = {}
 

@@ -20,9 +20,9 @@ from typing import Any
 import numpy as np
 
 from .handle import SimulationHandle
-from .jaco import HAND_LINKS, N_ARM, Jaco, min_jerk, min_jerk_duration, pose_error
-
-from .grasp_plan import TIP_DIP_M, EpisodeConfig, grasp_target, plan, tip_dip
+from .grasp_plan import TIP_DIP_M, EpisodeConfig, Plan, grasp_target, plan, tip_dip
+from .jaco import HAND_LINKS, N_ARM, Jaco, min_jerk, pose_error
+from .motion import along, path_duration
 
 HAND_ENTITIES = set(HAND_LINKS)
 
@@ -89,9 +89,20 @@ def _path(qs: list[np.ndarray], k: int, n: int) -> np.ndarray:
     return qs[i] + (x - i) * (qs[i + 1] - qs[i])
 
 
+def _neighbours_moved(world: Any, start: list[np.ndarray], details: dict[str, Any]) -> None:
+    """How far each neighbour (clutter_<k>) was pushed from where it rested, m (only when any was)."""
+    if start:
+        details["neighbours_moved_m"] = {f"clutter_{k}": round(float(np.linalg.norm(b.entity_pose.p - p0)), 4)
+                                         for k, (b, p0) in enumerate(zip(world.clutter, start))}
+
+
 def run_episode(handle: SimulationHandle, T_grasp: np.ndarray, cfg: EpisodeConfig,
-                render_frames: bool = True) -> EpisodeResult:
-    """Rebuild the world of ``handle``, add the arm at home, and try the grasp ``T_grasp`` (4x4 world)."""
+                render_frames: bool = True, planned: Plan | None = None) -> EpisodeResult:
+    """Rebuild the world of ``handle``, add the arm at home, and try the grasp ``T_grasp`` (4x4 world).
+
+    ``planned``: the joint paths planned for this grasp (:class:`.arm_plan.ArmPlanner`, the grasp
+    target already moved by ``grasp_depth_m``), followed as they are; without it the arm moves
+    straight in joint space from home to the pre-grasp (no collision model)."""
     from .camera import Camera, look_at
     from .scene_builder import build_world, pose_from_tuple
 
@@ -109,13 +120,17 @@ def run_episode(handle: SimulationHandle, T_grasp: np.ndarray, cfg: EpisodeConfi
     world.robot = jaco
     details: dict[str, Any] = {}
     if not np.all(np.isfinite(T_grasp)):
-        return EpisodeResult(False, False, "grasp pose is not finite", details=details)
-    T, notes = grasp_target(T_grasp, cfg, handle.table_top_z)
-    details["notes"] = notes
-    pl, reason = plan(jaco, T, cfg, rng, handle.table_top_z)
-    details["plan_s"] = round(time.perf_counter() - t0, 3)
-    if pl is None:
-        return EpisodeResult(False, False, reason, details=details)
+        return EpisodeResult(False, False, "grasp pose is not finite", details={"cause": "no plan"})
+    if planned is None:
+        T, notes = grasp_target(T_grasp, cfg, handle.table_top_z)
+        details["notes"] = notes
+        pl, reason = plan(jaco, T, cfg, rng, handle.table_top_z)
+        details["plan_s"] = round(time.perf_counter() - t0, 3)
+        if pl is None:
+            return EpisodeResult(False, False, reason, details={**details, "cause": "no plan"})
+    else:
+        pl, notes = planned, []
+        details.update({"notes": notes, "motion": dict(pl.motion)})
     details["thumb_side"] = "flipped" if pl.flipped else "as planned"
     if pl.flipped and cfg.keep_thumb_side:
         notes.append("the hand was turned half a turn (thumb on the other side): the planned pose is out of reach")
@@ -129,8 +144,8 @@ def run_episode(handle: SimulationHandle, T_grasp: np.ndarray, cfg: EpisodeConfi
                      cfg.frame_size[0], cfg.frame_size[1], 55.0, name="side")
 
     dt = world.scene.get_timestep()
-    home, q_pre = pl.approach
-    approach_s = min_jerk_duration(home, q_pre, cfg.approach_speed)
+    home, q_pre = pl.approach[0], pl.approach[-1]
+    approach_s = path_duration(pl.approach, cfg.approach_speed)
     settle_s = 0.2  # let the PD drives come to rest at the pre-grasp before descending
     steps = {ph: max(1, int(round(x / dt))) for ph, x in (
         ("approach", approach_s + settle_s), ("descend", cfg.descend_s), ("close", cfg.close_s),
@@ -142,6 +157,7 @@ def run_episode(handle: SimulationHandle, T_grasp: np.ndarray, cfg: EpisodeConfi
     for body in world.clutter:
         body.put_to_sleep()
     z0 = float(world.body.entity_pose.p[2])
+    clutter_at = [np.array(b.entity_pose.p, dtype=np.float64) for b in world.clutter]
     rec = _Recorder(world, jaco)
     jaco.teleport(home, closure=0.0)
     details.update({"start_q": np.round(jaco.arm_q(), 4).tolist(), "approach_s": round(approach_s, 3)})
@@ -156,7 +172,7 @@ def run_episode(handle: SimulationHandle, T_grasp: np.ndarray, cfg: EpisodeConfi
     for phase, n in steps.items():
         for k in range(n):
             if phase == "approach":
-                jaco.set_targets(home + min_jerk((k + 1) / n_app) * (q_pre - home), closure=0.0)
+                jaco.set_targets(along(pl.approach, min_jerk((k + 1) / n_app)), closure=0.0)
             elif phase == "descend":
                 jaco.set_targets(_path(pl.descent, k, n), closure=0.0)
             elif phase == "close":
@@ -177,13 +193,16 @@ def run_episode(handle: SimulationHandle, T_grasp: np.ndarray, cfg: EpisodeConfi
             v = np.asarray(world.body.linear_velocity)
             if not (np.all(np.isfinite(pose.p)) and np.all(np.isfinite(v))) or np.linalg.norm(v) > 5.0 \
                     or not np.all(np.isfinite(jaco.robot.get_qpos())):
-                details["blow_up_step"] = step
+                details.update({"blow_up_step": step, "cause": "physics blow-up"})
+                _neighbours_moved(world, clutter_at, details)
                 return EpisodeResult(False, True, f"physics blow-up during {phase} (object flung or NaN)",
                                      touched_parts=sorted(rec.touched), frames=frames, details=details)
             if phase == "approach" and step % 5 == 0:
                 hits = rec.robot_hits()
                 if hits:
-                    details.update({"approach_collision_step": step, "approach_collision": hits})
+                    details.update({"approach_collision_step": step, "approach_collision": hits,
+                                    "cause": "collision on approach"})
+                    _neighbours_moved(world, clutter_at, details)
                     return EpisodeResult(False, True, "collision on the approach from home to the pre-grasp: "
                                          + ", ".join(hits), frames=frames, details=details)
             if phase == "approach" and k == n - 1:
@@ -210,6 +229,7 @@ def run_episode(handle: SimulationHandle, T_grasp: np.ndarray, cfg: EpisodeConfi
                 frames.append(cam.render(depth=False).rgb)
             step += 1
     rise = float(world.body.entity_pose.p[2]) - z0
+    _neighbours_moved(world, clutter_at, details)
     pinch_err = pose_error(jaco.pinch_pose(), jaco.fk(lift[-1]))[0]
     details.update({"hand_links_holding_at_end": sorted(in_hand_links), "steps": step, "timestep": dt,
                     "object_rise_by_step25": heights,
@@ -219,12 +239,14 @@ def run_episode(handle: SimulationHandle, T_grasp: np.ndarray, cfg: EpisodeConfi
     pads = {side: sorted(set().union(*[p for link, p in hold_by_link.items() if f"_{side}_" in link]))
             for side in ("thumb", "finger_1", "finger_2")}
     if rise >= cfg.success_rise_m and in_hand:
-        ok, why = True, f"lifted {rise * 100:.1f} cm, held by the hand"
+        ok, why, cause = True, f"lifted {rise * 100:.1f} cm, held by the hand", "lifted"
     elif not rec.touched:
-        ok, why = False, "the fingers never touched the object"
+        ok, why, cause = False, "the fingers never touched the object", "missed"
     elif not in_hand:
-        ok, why = False, f"the object slipped out of the hand (rose {rise * 100:.1f} cm)"
+        ok, why, cause = False, f"the object slipped out of the hand (rose {rise * 100:.1f} cm)", "slipped"
     else:
-        ok, why = False, f"the object rose only {rise * 100:.1f} cm (< {cfg.success_rise_m * 100:.0f} cm)"
+        ok, why, cause = (False, f"the object rose only {rise * 100:.1f} cm (< {cfg.success_rise_m * 100:.0f} cm)",
+                          "rose too little")
+    details["cause"] = cause
     return EpisodeResult(ok, True, why, lift_height_m=rise, touched_parts=sorted(rec.touched),
                          parts_in_hand_at_end=sorted(end_parts), pad_parts=pads, frames=frames, details=details)

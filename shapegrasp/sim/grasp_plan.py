@@ -7,8 +7,8 @@ Cartesian space, and a check that the approach from home keeps the arm off the t
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Any
+from dataclasses import dataclass, field
+from typing import Any, Callable
 
 import numpy as np
 
@@ -63,6 +63,7 @@ class Plan:
     lift: list[np.ndarray]  # grasp -> lifted
     raised: np.ndarray  # the grasp with the wrist TIP_DIP_M back along the approach (closing)
     flipped: bool = False  # the hand turned half a turn: the thumb on the planned closing axis' -x side
+    motion: dict[str, Any] = field(default_factory=dict)  # how the approach was planned (planner, time, checks)
 
 
 def tip_extent() -> float:
@@ -115,9 +116,24 @@ def approach_clear_of_table(jaco: Jaco, q0: np.ndarray, q1: np.ndarray, table_to
     return all(jaco.clear_of_table(q0 + (q1 - q0) * s, table_top_z) for s in np.linspace(0, 1, n))
 
 
+def direct_approach(jaco: Jaco, table_top_z: float) -> Callable[["Plan"], tuple["Plan | None", str]]:
+    """The approach of a plan without a collision model: the straight joint-space move from home,
+    accepted when the arm's elbow, wrist and palm stay above the table all along it."""
+    def accept(pl: Plan) -> tuple[Plan | None, str]:
+        if approach_clear_of_table(jaco, pl.approach[0], pl.approach[-1], table_top_z):
+            return pl, ""
+        return None, "approach blocked: the arm would sweep through the table on its way from home to the pre-grasp"
+    return accept
+
+
 def plan(jaco: Jaco, T_grasp: np.ndarray, cfg: EpisodeConfig, rng: np.random.Generator,
-         table_top_z: float) -> tuple[Plan | None, str]:
-    """IK for pre-grasp, descent and lift waypoints and the approach from home. Returns (plan, reason if None)."""
+         table_top_z: float, accept: Callable[[Plan], tuple[Plan | None, str]] | None = None
+         ) -> tuple[Plan | None, str]:
+    """IK for pre-grasp, descent and lift waypoints and the approach from home. Returns (plan, reason if None).
+
+    ``accept`` checks a plan whose approach is [home, pre-grasp] and returns it (its approach may
+    be replaced by a planned path) or None and why not; the default is :func:`direct_approach`."""
+    accept = accept or direct_approach(jaco, table_top_z)
     home = np.asarray(cfg.home, dtype=np.float64)
     seeds = SEEDS + [rng.uniform(-np.pi, np.pi, 6) for _ in range(cfg.ik_random_seeds)]
     best, why = None, "unreachable: no collision-free IK solution for the pre-grasp, descent and lift"
@@ -147,12 +163,14 @@ def plan(jaco: Jaco, T_grasp: np.ndarray, cfg: EpisodeConfig, rng: np.random.Gen
         q_raised = jaco.ik(raised, [descent[-1]] + seeds)
         if lift is None or q_raised is None:
             continue
-        if not approach_clear_of_table(jaco, home, q_pre, table_top_z):
-            why = "approach blocked: the arm would sweep through the table on its way from home to the pre-grasp"
+        ok, reason = accept(Plan([home, q_pre], descent, lift, q_raised, flipped=k == 1))
+        if ok is None:
+            why = reason
             continue
-        cost = float(np.abs(np.diff(np.array(descent + lift), axis=0)).sum() + np.abs(q_pre - home).sum())
+        cost = float(np.abs(np.diff(np.array(descent + lift), axis=0)).sum()
+                     + np.abs(np.diff(np.array(ok.approach), axis=0)).sum())
         if best is None or cost < best[1]:
-            best = (Plan([home, q_pre], descent, lift, q_raised, flipped=k == 1), cost)
+            best = (ok, cost)
     if best is None:
         return None, why
     return best[0], ""

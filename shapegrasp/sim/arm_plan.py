@@ -1,0 +1,148 @@
+"""Collision-aware planning of one grasp-and-lift: the arm's path in the scene the camera saw.
+
+The collision model is built once per observation (:class:`ArmPlanner`): the Jaco's URDF
+shapes (:mod:`.collision`) against the table at the observed support height and the depth
+image back-projected to columns standing on it (``scene``: every observed pixel;
+``neighbours``: the pixels off the target object's mask, dilated by ``mask_margin_px``, for the
+hand, which must reach the object). Never the simulator's own geometry.
+
+Per grasp pose: IK for the pre-grasp, the straight descent and the lift (:func:`.grasp_plan.plan`,
+the planned thumb side first); the descent is checked state by state (arm against the table
+and the scene, hand against the neighbours), so is the lift (arm against the scene, fingers
+closed); then OMPL's RRTConnect plans home -> pre-grasp in joint space (:mod:`.motion`), every
+link against the table and the whole scene. A pose whose every path collides comes back with
+the reason of the last check that failed.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from .collision import ARM, HAND, TABLE, CollisionChecker, scene_cloud
+from .grasp_plan import EpisodeConfig, Plan, grasp_target, plan
+from .handle import SimulationHandle
+from .jaco import Jaco
+from .motion import first_collision, plan_joint_path
+
+SCENE, NEIGHBOURS = "scene", "neighbours"
+APPROACH = {ARM: (TABLE, SCENE), HAND: (TABLE, SCENE)}  # home -> pre-grasp
+DESCENT = {ARM: (TABLE, SCENE), HAND: (NEIGHBOURS,)}  # pre-grasp -> grasp: the hand goes round the object
+LIFT = {ARM: (SCENE,), HAND: (NEIGHBOURS,)}  # grasp -> lifted (the table is left behind)
+
+
+@dataclass
+class MotionConfig:
+    """How the arm's path is planned (the `jaco_sim` executor's parameters, documented there)."""
+
+    plan_time_s: float = 1.0
+    voxel_m: float = 0.01
+    margin_m: float = 0.01
+    hand_margin_m: float = 0.0
+    mask_margin_px: int = 4
+    check_step_rad: float = 0.02
+
+    @classmethod
+    def from_params(cls, p: Any) -> "MotionConfig":
+        return cls(plan_time_s=p.plan_time_s, voxel_m=p.collision_voxel_m, margin_m=p.collision_margin_m,
+                   hand_margin_m=p.hand_margin_m, mask_margin_px=p.mask_margin_px)
+
+
+def robot_base(handle: SimulationHandle) -> np.ndarray:
+    """The arm's base pose (4x4 world) of a simulated world: where the robot is mounted."""
+    base = np.eye(4)
+    c, s = np.cos(handle.robot_base_yaw), np.sin(handle.robot_base_yaw)
+    base[:3, :3] = [[c, -s, 0], [s, c, 0], [0, 0, 1]]
+    base[:3, 3] = handle.robot_base_xyz
+    return base
+
+
+def _dilate(mask: np.ndarray, px: int) -> np.ndarray:
+    if px <= 0:
+        return mask
+    import cv2
+
+    k = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * px + 1, 2 * px + 1))
+    return cv2.dilate(mask.astype(np.uint8), k).astype(bool)
+
+
+class ArmPlanner:
+    """The Jaco's kinematics and collision model in the scene one observation shows."""
+
+    def __init__(self, handle: SimulationHandle, observation: Any, mask: np.ndarray | None,
+                 cfg: MotionConfig) -> None:
+        from .scene_builder import new_scene
+
+        if observation.camera_to_world is None:
+            raise ValueError("the observation has no camera_to_world: no scene to plan the arm's path in")
+        t0 = time.perf_counter()
+        self.cfg, self.handle = cfg, handle
+        self.jaco = Jaco(new_scene(handle.timestep, render=False), robot_base(handle))
+        depth, K, C = observation.depth, observation.intrinsics, observation.camera_to_world
+        clouds = {SCENE: scene_cloud(depth, K, C, voxel_m=cfg.voxel_m)}
+        # without the object's mask the hand is not checked on the descent: nothing tells it from the rest
+        if mask is not None:
+            clouds[NEIGHBOURS] = scene_cloud(depth, K, C, voxel_m=cfg.voxel_m / 2,
+                                             exclude=_dilate(np.asarray(mask, dtype=bool), cfg.mask_margin_px))
+        self.table_z = clouds[SCENE].table_z
+        self.checker = CollisionChecker(self.jaco, clouds, margin_m=cfg.margin_m,
+                                        margins={NEIGHBOURS: cfg.hand_margin_m})
+        self.setup_s = time.perf_counter() - t0
+        self.summary = {"observed_table_z": round(self.table_z, 4), "setup_s": round(self.setup_s, 3),
+                        "boxes": dict(self.checker.n_boxes), "hand_checked_on_descent": mask is not None}
+
+    def plan(self, T_grasp: np.ndarray, ep: EpisodeConfig, seed: int) -> tuple[Plan | None, str, dict[str, Any]]:
+        """(plan, why not, details) for the grasp ``T_grasp`` (4x4 world, before ``grasp_depth_m``)."""
+        t0 = time.perf_counter()
+        n0 = self.checker.checks
+        T, notes = grasp_target(T_grasp, ep, self.table_z)
+        stats: dict[str, Any] = {"notes": notes, "ompl_s": 0.0, "rejected": []}
+
+        def accept(pl: Plan) -> tuple[Plan | None, str]:
+            step = self.cfg.check_step_rad
+            hits = first_collision(self.checker, pl.descent, DESCENT, step=step)
+            if hits:
+                return self._reject(stats, f"collision on the straight descent to the grasp: {hits[0]}")
+            hits = first_collision(self.checker, [pl.descent[-1], pl.raised, *pl.lift[1:]], LIFT, closure=1.0,
+                                   step=step)
+            if hits:
+                return self._reject(stats, f"collision on the lift: {hits[0]}")
+            res = plan_joint_path(self.checker, pl.approach[0], pl.approach[-1], APPROACH,
+                                  time_limit_s=self.cfg.plan_time_s, seed=seed)
+            stats["ompl_s"] += res.plan_s
+            if res.path is None:
+                return self._reject(stats, res.reason)
+            pl.approach = res.path
+            pl.motion = {"planner": "RRTConnect", "waypoints": len(res.path), "direct": res.details.get("direct"),
+                         "ompl_s": round(res.plan_s, 3)}
+            return pl, ""
+
+        pl, why = plan(self.jaco, T, ep, np.random.default_rng(seed), self.table_z, accept=accept)
+        stats.update({"plan_s": round(time.perf_counter() - t0, 4), "ompl_s": round(stats["ompl_s"], 4),
+                      "checks": self.checker.checks - n0, "target": T})
+        if pl is not None:
+            pl.motion.update({k: stats[k] for k in ("plan_s", "checks")})
+        return pl, why, stats
+
+    @staticmethod
+    def _reject(stats: dict[str, Any], why: str) -> tuple[None, str]:
+        stats["rejected"].append(why)
+        return None, why
+
+
+def trajectory(pl: Plan, ep: EpisodeConfig) -> dict[str, Any]:
+    """The planned joint trajectory as a robot would take it: arm joint angles (DH, rad) per phase,
+    waypoints to pass through in order, with each phase's duration (s)."""
+    from .motion import path_duration
+
+    def wp(qs: list[np.ndarray]) -> list[list[float]]:
+        return [np.round(np.asarray(q, dtype=np.float64), 4).tolist() for q in qs]
+
+    return {"joints": [f"j2n6s300_joint_{i + 1}" for i in range(6)], "timing": "minimum-jerk per phase",
+            "phases": [{"phase": "approach", "duration_s": round(path_duration(pl.approach, ep.approach_speed), 3),
+                        "waypoints": wp(pl.approach)},
+                       {"phase": "descend", "duration_s": ep.descend_s, "waypoints": wp(pl.descent)},
+                       {"phase": "close", "duration_s": ep.close_s, "waypoints": wp([pl.descent[-1], pl.raised])},
+                       {"phase": "lift", "duration_s": ep.lift_s, "waypoints": wp([pl.raised, *pl.lift[1:]])}]}
