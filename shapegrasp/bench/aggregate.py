@@ -11,6 +11,8 @@ from __future__ import annotations
 import statistics
 from typing import Any, Iterable
 
+from .lift_failures import failure_counts
+
 
 def paraphrase_consistency(ok: list[dict[str, Any]]) -> dict[str, Any] | None:
     """Share of tasks with >= 2 phrasings run whose phrasings all selected the same part."""
@@ -96,6 +98,7 @@ def aggregate(records: Iterable[dict[str, Any]]) -> dict[str, Any]:
         "paraphrase_consistency": paraphrase_consistency(ok),
         "baselines": baseline_rates(recs),
         "n_lifts": len(executed),
+        "lift_failures": failure_counts(executed) if executed else None,
         "time_median_s": round(statistics.median(totals), 4) if totals else None,
         "time_total_s": round(sum(totals), 3) if totals else None,
         "stage_median_s": {k: round(statistics.median(v), 4) for k, v in stages.items()},

@@ -213,7 +213,12 @@ def score_run(artifacts: dict[str, Any], *, accepted_parts: list[str], avoid_par
                           "lift_height_m": first.lift_height_m, "pad_parts": dict(first.pad_parts),
                           "pinched": first.pinched, "strict_failure": why,
                           "touched_avoid": sorted(set(touched) & set(avoid_parts)),
-                          "attempts": len(tries)}
+                          "attempts": len(tries),
+                          # what the episode says happened (jaco_sim's details; the attempt's own in a retry list)
+                          "cause": getattr(first, "cause", None) or (getattr(first, "details", None) or {}).get("cause"),
+                          "neighbours_moved_m": getattr(first, "neighbours_moved_m", None)
+                          or (getattr(first, "details", None) or {}).get("neighbours_moved_m"),
+                          "n_tried": len(getattr(execution, "tried", None) or [])}
         record["lift_success"] = ok
         record["lift_success_lenient"] = bool(first.success and set(touched) & set(accepted_parts))
         record["lift_success_within_2"] = any(strict_lift(t, accepted_parts, avoid_parts)[0] for t in tries[:2])

@@ -5,6 +5,7 @@ from typing import Any
 
 from .items import split_key
 from .report_cameras import camera_section
+from .report_failures import failure_section
 from .report_headline import headline, protocol
 from .suites import THRESHOLD_OBJECTS
 
@@ -126,7 +127,7 @@ def render_report(metrics: dict[str, Any]) -> str:
            "parameter was tuned per item here.", ""]
 
 
-    out += headline(metrics) + camera_section(metrics) + protocol(metrics)
+    out += headline(metrics) + camera_section(metrics) + failure_section(metrics) + protocol(metrics)
     if not metrics.get("variants"):
         return "\n".join(out + _errors(metrics)) + "\n"
     out += ["## Table II analogue: main results (paper suite)", ""] + _table2(metrics) + [""]
