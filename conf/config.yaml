@@ -14,6 +14,7 @@ defaults:
   - robot: jaco
   - override hydra/job_logging: shapegrasp
   - override hydra/help: shapegrasp
+  - override hydra/callbacks: sweep_summary   # a multirun ends with summary.csv/.md of its jobs
   - _self_
 
 object: hammer               # the object's name, as the user would say it (default: the bundled sample's)

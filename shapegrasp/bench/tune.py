@@ -3,8 +3,9 @@
 This is what Hydra's Optuna sweeper optimises (``hydra/sweeper=shapegrasp_optuna``):
 every trial's pipeline overrides (e.g. ``selector.omega=7``) are applied to every
 benchmark item and the trial's value is the benchmark's Part Selection. Benchmark
-options go under ``+bench.``: ``tasks`` (default all), ``first``, ``executor`` (false),
-``seed`` (0), ``segmenter`` (mask). Each trial writes a normal benchmark folder (results,
+options go under ``+bench.``: ``split`` (paper, the default, or dev; never test, which is
+for the figures), ``tasks`` (default all), ``first``, ``executor`` (false), ``seed`` (0),
+``segmenter`` (mask). Each trial writes a normal benchmark folder (results,
 metrics.json, report.md) into its Hydra job directory under ``bench/``.
 
   python -m shapegrasp.bench.tune -m hydra/sweeper=shapegrasp_optuna +bench.first=12
@@ -33,19 +34,24 @@ def tune_main(cfg: DictConfig) -> float:
     from .settings import BenchSettings
     from .suites import main_variant
     from .summary import write_outputs
+    from ..errors import InputError
 
     hc = HydraConfig.get()
     bench = cfg.get("bench") or {}
+    split = str(bench.get("split", "paper"))
+    if split not in ("paper", "dev"):
+        raise InputError(f"+bench.split: tune on paper or dev, got {split!r} (the test split is never tuned on)")
     overrides = _pipeline_overrides(list(hc.overrides.task))
     out_dir = Path(hc.runtime.output_dir) / "bench"
-    settings = BenchSettings(out_dir=out_dir, overrides=overrides, tasks=str(bench.get("tasks", "all")),
+    settings = BenchSettings(out_dir=out_dir, overrides=overrides, split=split, tasks=str(bench.get("tasks", "all")),
                              first=bench.get("first"), executor=bool(bench.get("executor", False)),
                              seed=int(bench.get("seed", 0)), segmenter=str(bench.get("segmenter", "mask")))
     variants = [main_variant()]
     log, unavailable = run_variants(variants, settings, progress=False)
     info = {"suite": "main", "overrides": overrides, "seed": settings.seed, "executor": settings.executor,
             "segmenter": settings.segmenter, "tasks": settings.tasks, "first": settings.first,
-            "n_items": len(select_items(settings.tasks, settings.first))}
+            "split": split,
+            "n_items": len(select_items(settings.tasks, settings.first, settings.split))}
     metrics = write_outputs(out_dir, log, variants, unavailable, info)
     value = (metrics["variants"].get("main") or {}).get("metrics", {}).get("part_selection")
     print(f"part selection {value} with {' '.join(overrides) or 'the defaults'} ({out_dir})")

@@ -95,3 +95,9 @@ def test_a_bad_override_fails_in_one_line_before_any_item_runs(tmp_path, capsys,
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("error:") and needle in err[0]
     assert not (tmp_path / "b" / "results.jsonl").exists()
+
+
+def test_the_tuner_refuses_the_test_split():
+    proc = _cli("+bench.split=test", "+bench.first=1", module="shapegrasp.bench.tune", timeout=120)
+    assert proc.returncode != 0
+    assert "the test split is never tuned on" in proc.stderr
