@@ -15,6 +15,12 @@ in who ranked the nodes.
 With the executor on, the deterministic baselines' grasps are also tried by the simulated
 arm (strict and lenient Lift Success); an identical grasp (same scene, same node) is tried
 once per process and reused across the phrasings of a task.
+
+``oracle`` is not a baseline but a labelled upper bound for diagnosis ("oracle (accepted
+part)"): it ranks the nodes by the item's ground truth (:func:`rank_oracle`: nodes on an
+accepted part first, those on an avoided part last), so with the same planner and executor
+it measures perception + planning + execution when the choice of part is right. It is never
+a default of the pipeline, never one of its rows, and never the "best baseline".
 """
 from __future__ import annotations
 
@@ -48,8 +54,22 @@ def rank_nearest_centroid(graph: ShapeGraph, mask: Any) -> list[str]:
     return _by(graph, lambda n: float(np.hypot(*(np.asarray(n.centroid_px) - c))))
 
 
+def rank_oracle(graph: ShapeGraph, part_ids: np.ndarray, names: dict[int, str], accepted: list[str],
+                avoid: list[str]) -> list[str]:
+    """The nodes by the item's ground truth: those whose majority part is accepted first (the
+    larger share of their pixels on it first, then the larger), then the others, then those on
+    an avoided part; ties keep graph order. Uses the simulator's labels: an upper bound only."""
+    def key(n: Any) -> tuple:
+        part, share = node_ground_truth(n.polygon_px, part_ids, names)
+        tier = 0 if part in accepted else 2 if part in avoid else 1
+        return tier, -share, -float(n.area_px)
+
+    return _by(graph, key)
+
+
 RANKERS: dict[str, Ranker] = {"largest": rank_largest, "most_elongated": rank_most_elongated,
                               "nearest_centroid": rank_nearest_centroid}
+ORACLE = "oracle"
 _LIFT_CACHE: dict[tuple, Any] = {}
 
 
@@ -73,8 +93,9 @@ def score_baselines(artifacts: dict[str, Any], cfg: Any, accepted: list[str], av
         return bool(verdict["correct"]), grasp, node_id
 
     out: dict[str, dict[str, Any]] = {}
-    for name, ranker in RANKERS.items():
-        ranking = ranker(graph, mask)
+    rankings = {name: ranker(graph, mask) for name, ranker in RANKERS.items()}
+    rankings[ORACLE] = rank_oracle(graph, part_ids, names, accepted, avoid)
+    for name, ranking in rankings.items():
         ok, grasp, node_id = judge(ranking)
         entry: dict[str, Any] = {"part_selection": ok, "node": node_id}
         if executor is not None and grasp is not None:

@@ -2,7 +2,7 @@
 
 For each split run with both cameras (``--camera top-down`` and ``--camera oblique`` into one
 output folder), one table over the items both cameras ran: the pipeline, the object name
-withheld (when run) and the task-blind baselines, each with Part Selection, strict and
+withheld (when run), the task-blind baselines and the oracle upper bound, each with Part Selection, strict and
 lenient Lift Success per camera; then time per frame, the selector's 2D/3D choice and the
 views the oblique camera had (``metrics["cameras"]``, see ``summary.camera_comparison``).
 """
@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from .report_headline import BASELINE_TITLES, SPLIT_TITLES
+from .report_headline import BASELINE_TITLES, ORACLE_KEY, ORACLE_TITLE, SPLIT_TITLES
 
 CAMS = ("top-down", "oblique")
 
@@ -52,7 +52,7 @@ def camera_section(metrics: dict[str, Any]) -> list[str]:
         rows = [("ShapeGrasp", main)]
         if variants.get("heuristic_no_obj"):
             rows.append(("object name withheld", variants["heuristic_no_obj"]))
-        for key, title in BASELINE_TITLES.items():
+        for key, title in [*BASELINE_TITLES.items(), (ORACLE_KEY, ORACLE_TITLE)]:
             per_cam = {c: ((main.get(c) or {}).get("baselines") or {}).get(key) for c in CAMS}
             if any(per_cam.values()):
                 rows.append((title, per_cam))

@@ -13,6 +13,9 @@ from typing import Any
 
 BASELINE_TITLES = {"random": "random node (expected)", "largest": "largest node",
                    "most_elongated": "most elongated node", "nearest_centroid": "node nearest the centroid"}
+# the upper bound that ranks the nodes by the item's accepted parts (bench/baselines.py): shown
+# below the baselines, never counted as one
+ORACLE_KEY, ORACLE_TITLE = "oracle", "oracle (accepted part; upper bound, not a baseline)"
 SPLIT_TITLES = {"dev": "dev split (task set; knowledge and rules may be developed on it)",
                 "test": "test split (held out: categories, objects and phrasings nothing was tuned on)",
                 "paper": "paper suite (the 49 object-task pairs of Tables I-III)"}
@@ -39,7 +42,8 @@ def _signed(x: float | None) -> str:
 
 def best_baseline(m: dict[str, Any], no_name: dict[str, Any] | None) -> tuple[str, float | None]:
     """(name, Part Selection) of the best baseline, the object-name-withheld row included."""
-    cands = {BASELINE_TITLES.get(k, k): v.get("part_selection") for k, v in (m.get("baselines") or {}).items()}
+    cands = {BASELINE_TITLES.get(k, k): v.get("part_selection") for k, v in (m.get("baselines") or {}).items()
+             if k != ORACLE_KEY}
     if no_name is not None:
         cands["object name withheld"] = no_name.get("part_selection")
     cands = {k: v for k, v in cands.items() if v is not None}
@@ -67,7 +71,10 @@ def headline(metrics: dict[str, Any]) -> list[str]:
            "a finger whose pads press on an accepted part and on no avoided part; lenient: lifted, "
            "still in the hand, a finger touched an accepted part at some moment. Baselines rank the "
            "graph's nodes by a task-blind rule and use the same planner; 'object name withheld' is "
-           "the pipeline with \"an object\" in the prompt. Paraphrase consistency: the share of tasks "
+           "the pipeline with \"an object\" in the prompt. The oracle row is an upper bound, not a "
+           "baseline: it ranks the nodes by the item's accepted parts (ground truth) and uses the same "
+           "planner and arm, so it measures perception + planning + execution when the part is right. "
+           "Paraphrase consistency: the share of tasks "
            "whose phrasings all had their grasp on the same part.", ""]
     for split, entry in (metrics.get("splits") or {}).items():
         main = ((entry or {}).get("variants") or {}).get("main")
@@ -92,6 +99,9 @@ def headline(metrics: dict[str, Any]) -> list[str]:
             b = (m.get("baselines") or {}).get(key)
             if b is not None:  # a baseline whose grasps were not tried by the arm shows n/a for the lift
                 out.append(_row(title, b, lift=lift, pipeline=False))
+        oracle = (m.get("baselines") or {}).get(ORACLE_KEY)
+        if oracle is not None:
+            out.append(_row(ORACLE_TITLE, oracle, lift=lift, pipeline=False))
         cons = m.get("paraphrase_consistency") or {}
         if cons.get("inconsistent"):
             out += ["", f"Tasks whose phrasings disagreed ({len(cons['inconsistent'])} of {cons['n_tasks']}): "
