@@ -125,11 +125,11 @@ class JacoSim(Executor):
                 break
             for rank, g in enumerate([part, *part.candidates] if planner is not None else [part], start=1):
                 name = "lift.gif" if not outcomes else f"lift_{len(outcomes) + 1}.gif"
-                out, why = self._attempt(observation, g, simulation, planner,
-                                         gif=self.picture_path(name) if p.gif_frames > 0 else None)
+                out, why, plan_s = self._attempt(observation, g, simulation, planner,
+                                                 gif=self.picture_path(name) if p.gif_frames > 0 else None)
                 if out is None:  # no path: the next candidate, then the next part
                     tried.append({"node_id": g.node_id, "label": g.label, "candidate": rank,
-                                  "strategy": g.strategy, "reason": why})
+                                  "strategy": g.strategy, "reason": why, "plan_s": plan_s})
                     continue
                 outcomes.append(out)
                 done.append(g)
@@ -154,9 +154,9 @@ class JacoSim(Executor):
         return final
 
     def _attempt(self, observation: Observation, grasp: GraspPose, simulation: SimulationHandle,
-                 planner: Any, gif: Any) -> tuple[ExecutionOutcome | None, str]:
-        """One grasp-and-lift in a world rebuilt as observed (the retries start from the observed state);
-        (None, why) when ``planner`` finds no collision-free path for it."""
+                 planner: Any, gif: Any) -> tuple[ExecutionOutcome | None, str, float | None]:
+        """One grasp-and-lift in a world rebuilt as observed (the retries start from the observed state),
+        with the planning time (s); (None, why, time) when ``planner`` finds no collision-free path for it."""
         from shapegrasp.sim.arm_plan import trajectory
         from shapegrasp.sim.episode import EpisodeConfig, run_episode
 
@@ -164,22 +164,23 @@ class JacoSim(Executor):
         T = grasp_matrix(grasp, observation)
         accepted = list(simulation.accepted_parts)
         cfg = EpisodeConfig.from_params(p, frames=p.gif_frames if gif is not None else 0)
-        planned, motion = None, {}
+        planned, motion, plan_s = None, {}, None
         if planner is not None:
             if not np.all(np.isfinite(T)):
-                return None, "grasp pose is not finite"
+                return None, "grasp pose is not finite", None
             planned, why, stats = planner.plan(T, cfg, simulation.seed)
+            plan_s = stats["plan_s"]
             motion = {**planner.summary, **{k: v for k, v in stats.items() if k != "target"}}
             log.info("jaco_sim: node %s (%s) planned in %.3f s: %s", grasp.node_id, grasp.strategy,
                      stats["plan_s"], why or "ok")
             if planned is None:
-                return None, why
+                return None, why, plan_s
         try:
             res = run_episode(simulation, T, cfg, render_frames=gif is not None, planned=planned)
         except RuntimeError as exc:  # SAPIEN/PhysX raise RuntimeError; record, do not crash the run
             log.warning("jaco_sim: simulator error: %s", exc)
             return ExecutionOutcome(executor="jaco_sim", attempted=False, success=False,
-                                    reason=f"simulator error: {exc}", details={"cause": "simulator error"}), ""
+                                    reason=f"simulator error: {exc}", details={"cause": "simulator error"}), "", plan_s
         artifacts: dict[str, str] = {}
         if gif is not None and res.frames:
             import imageio
@@ -198,4 +199,4 @@ class JacoSim(Executor):
                                 lift_height_m=round(float(res.lift_height_m), 4),
                                 touched_parts=res.touched_parts, reason=res.reason, artifacts=artifacts,
                                 details=details, pad_parts=res.pad_parts, pinched=pinched,
-                                trajectory=trajectory(planned, cfg) if planned is not None else {}), ""
+                                trajectory=trajectory(planned, cfg) if planned is not None else {}), "", plan_s

@@ -131,7 +131,7 @@ def test_a_grasp_whose_every_path_collides_gives_way_and_says_why(tmp_path):
     ex = build_plugin("executor", "jaco_sim", context=make_context(tmp_path), hold_s=0.3, gif_frames=0,
                       plan_time_s=2.0)
     out = ex.run(observation=obs, grasp=buried, simulation=handle, mask=mask)
-    assert [t["node_id"] for t in out.tried] == ["n0"]
+    assert [t["node_id"] for t in out.tried] == ["n0"] and out.tried[0]["plan_s"] > 0
     assert "collides" in out.tried[0]["reason"] or "collision" in out.tried[0]["reason"], out.tried
     assert out.success, out.reason  # the next part's grasp was planned and lifted
     assert out.attempts[0]["node_id"] == "n1"
