@@ -33,10 +33,43 @@ class DepthPlaneSegmenter(Segmenter):
         use_given_mask: bool = Field(True, description="use the observation's given mask (method 'given') "
                                      "instead of segmenting")
         plane_threshold_m: float = Field(0.008, gt=0, description="RANSAC inlier distance to the support plane, m")
-        min_plane_fraction: float = Field(0.3, ge=0, le=1, description="least share of valid pixels on the "
-                                          "plane for it to count as the support surface")
+        min_plane_fraction: float = Field(0.05, ge=0, le=1, description="least share of the frame's valid pixels "
+                                          "on a plane for it to count as a candidate support surface")
+        max_planes: int = Field(4, ge=1, description="planes fitted in turn (table, floor, a chair's seat...); "
+                                "the support plane is the one under the in-points")
+        support_window_m: float = Field(0.25, gt=0, description="the support plane is judged on the pixels "
+                                        "within this distance (at the in-points' depth) of the in-points")
+        min_support_share: float = Field(0.1, ge=0, le=1, description="least share of the valid pixels in that "
+                                         "window on a plane for it to be the support plane")
+        max_object_height_m: float = Field(0.5, gt=0, description="a plane more than this below an in-point "
+                                           "does not support it (the floor under a table)")
         min_height_m: float = Field(0.01, ge=0, description="pixels higher than this above the plane are object candidates")
         depth_step_m: float = Field(0.015, gt=0, description="height jump between neighbours that separates surfaces, m")
+        depth_noise_per_m2: float = Field(0.004, ge=0, description="the depth step that separates surfaces grows "
+                                          "by this times depth^2 (m per m^2: a stereo camera's noise)")
+        surface_cues: bool = Field(True, description="regions also end at concave creases (objects touching, "
+                                   "one on another) and at surfaces seen edge-on (flying pixels)")
+        normal_span_px: int = Field(4, ge=1, description="normals from the points within this many px (PCA over "
+                                    "the square); creases judged between points twice this far apart")
+        other_colour_concavity: float = Field(0.1, ge=0, description="a region of another colour joins only "
+                                              "across a seam whose median local convexity is above minus this "
+                                              "(a label on a can: flat or convex; two objects touching: concave)")
+        crease_tol: float = Field(0.7, gt=0, description="a concave crease: (n_a - n_b) . (p_a - p_b) / |p_a - p_b| "
+                                  "below minus this (LCCP's local convexity; -1 is about a right angle; "
+                                  "a RealSense at 1 m ripples by a few mm, which reads as about -0.4)")
+        crease_cuts_regions: bool = Field(False, description="pixels on a concave crease are in no region "
+                                          "(off: creases only veto joins; on a RealSense beyond ~0.8 m the "
+                                          "depth ripples enough to cut thin parts)")
+        edge_on_cuts_regions: bool = Field(False, description="pixels on surfaces seen edge-on (grazing_cos) are "
+                                           "in no region")
+        grazing_cos: float = Field(0.15, ge=0, lt=1, description="surfaces whose normal is within acos(this) of "
+                                   "perpendicular to the line of sight are flying pixels")
+        split_on_colour: bool = Field(True, description="colour edges also split regions; regions then join "
+                                      "again where they continue each other smoothly (no depth step, no "
+                                      "concave crease: max_concave_share), whatever their colours")
+        max_concave_share: float = Field(0.2, gt=0, le=1, description="regions never join across a seam where at "
+                                         "least this share of the pixel pairs facing each other meet at a "
+                                         "concave crease (crease_tol)")
         colour_tol: float = Field(10.0, gt=0, description="colour difference that separates regions "
                                   "(lightness x colour_l_weight, chromaticity x 150)")
         colour_l_weight: float = Field(0.5, ge=0, description="weight of lightness in colour differences "
@@ -59,6 +92,8 @@ class DepthPlaneSegmenter(Segmenter):
         seed_radius_px: int = Field(6, ge=0, description="an in-point off every region snaps to one within this radius")
         grow_invalid_iters: int = Field(4, ge=0, description="px the mask may grow over edges / no-depth pixels "
                                         "coloured like the object")
+        fringe_min_height_m: float = Field(0.004, ge=0, description="the edge growth takes no pixel with depth "
+                                           "closer than this to the support plane (the table around the object)")
         min_valid_depth_fraction: float = Field(0.05, ge=0, le=1, description="below this share of valid depth "
                                                 "pixels, segment on colour only")
         min_area_px: int = Field(50, ge=1, description="a smaller mask is an error")
@@ -76,5 +111,5 @@ class DepthPlaneSegmenter(Segmenter):
         plane = res.plane
         support = SupportPlane(coefficients=plane.as_list() if plane is not None else None,
                                inlier_fraction=round(plane.inlier_fraction, 4) if plane is not None else None,
-                               fitted_by="segmenter depth_plane (RANSAC on the whole frame)")
+                               fitted_by="segmenter depth_plane (RANSAC planes, the one under the in-points)")
         return {"mask": ObjectMask(mask=res.mask, method=res.method, notes=res.notes), "support_plane": support}

@@ -17,13 +17,12 @@ import numpy as np
 from ..artifacts import CameraIntrinsics
 from ..errors import InputError
 from .flat_seed import flat_region
-from .plane import PlaneFit, fit_support_plane, height_map
+from .plane import PlaneFit, fit_planes, height_map, support_plane_under
 from .regions import (
     check_mask_area,
     coherent_segments,
     colour_distance,
     core_sizes,
-    depth_edges,
     edge_barrier,
     fill_holes,
     keep_blobs_with_points,
@@ -32,6 +31,7 @@ from .regions import (
     segment_means,
 )
 from .seams import Surface, grow_object
+from .surface import concave_crease_lines, convexity, depth_steps, grazing, point_map, surface_normals
 
 
 @dataclass
@@ -125,6 +125,32 @@ def _refine(mask: np.ndarray, labels: np.ndarray, kept: set[int], lab: np.ndarra
     return grown_mask, big_other, grown
 
 
+def _surface_barrier(depth: np.ndarray, intrinsics: CameraIntrinsics, candidate: np.ndarray, s: Any
+                     ) -> tuple[np.ndarray, np.ndarray | None, str]:
+    """The local convexity map (:func:`shapegrasp.perception.surface.convexity`; None without
+    surface cues), the pixels no region may cross besides depth steps (concave creases when
+    ``crease_cuts_regions``: two convex surfaces meeting, objects touching or standing on each
+    other; surfaces seen edge-on when ``edge_on_cuts_regions``: flying pixels) and a note."""
+    cues = (f"depth steps over {s.depth_step_m * 1000:.0f} mm + {s.depth_noise_per_m2 * 1000:.0f} mm x z^2"
+            + (", colour edges" if s.split_on_colour else ""))
+    barrier = np.zeros_like(candidate)
+    if not s.surface_cues:
+        return barrier, None, cues
+    pts = point_map(depth, intrinsics)
+    normals = surface_normals(depth, intrinsics, span_px=s.normal_span_px, where=candidate)
+    conv = convexity(pts, normals, span=s.normal_span_px)
+    crease = concave_crease_lines(conv, s.crease_tol) & candidate
+    cues += f"; joins judged on the local convexity ({int(crease.sum())} px on concave creases)"
+    if s.crease_cuts_regions:
+        barrier |= crease
+        cues += ", which also cut regions"
+    if s.edge_on_cuts_regions:
+        edge_on = grazing(pts, normals, min_cos=s.grazing_cos) & candidate
+        barrier |= edge_on
+        cues += f", surfaces seen edge-on cut regions ({int(edge_on.sum())} px)"
+    return barrier, conv, cues
+
+
 def segment_by_colour(rgb: np.ndarray, in_points: list[tuple[int, int]], s: Any) -> SegmentResult:
     """Colour-only region from the in-points (used when there is no valid depth)."""
     lab = lab_image(rgb)
@@ -155,8 +181,11 @@ def segment_by_depth_plane(rgb: np.ndarray, depth: np.ndarray, intrinsics: Camer
                         f"(< min_valid_depth_fraction={s.min_valid_depth_fraction}): " + res.notes[0])
         return res
     notes: list[str] = []
-    plane = fit_support_plane(depth, intrinsics, threshold=s.plane_threshold_m,
-                              min_inlier_fraction=s.min_plane_fraction, seed=seed)
+    planes = fit_planes(depth, intrinsics, threshold=s.plane_threshold_m, max_planes=s.max_planes,
+                        min_fraction=s.min_plane_fraction, seed=seed)
+    plane, plane_why = support_plane_under(planes, depth, intrinsics, in_points, threshold=s.plane_threshold_m,
+                                           max_height_m=s.max_object_height_m, below_tol_m=s.min_height_m,
+                                           window_m=s.support_window_m, min_window_share=s.min_support_share)
     lab = lab_image(rgb)
     depth = fill_depth_gaps(depth)  # for segmenting only: scattered dropouts must not cut regions apart
     valid = np.isfinite(depth)
@@ -164,19 +193,25 @@ def segment_by_depth_plane(rgb: np.ndarray, depth: np.ndarray, intrinsics: Camer
         height = height_map(depth, intrinsics, plane)
         candidate = valid & (height > s.min_height_m)
         on_plane = valid & (np.abs(height) <= s.min_height_m)
-        notes.append(f"support plane removed (RANSAC, {plane.inlier_fraction:.0%} of valid pixels within "
+        notes.append(f"support plane removed (RANSAC, {len(planes)} plane(s) in view; {plane_why}; inliers within "
                      f"{s.plane_threshold_m * 1000:.0f} mm)")
     else:
         height = depth.astype(np.float32)
         candidate = valid.copy()
         on_plane = np.zeros_like(valid)
-        notes.append("no dominant support plane found: segmented on depth continuity and colour only")
+        notes.append(f"no support plane under the in-points ({plane_why}): segmented on depth continuity "
+                     f"and colour only")
     # continuity in camera depth (a face behind another at the same height is apart in depth)
-    depth_edge = depth_edges(depth, s.depth_step_m)
-    barrier = depth_edge | edge_barrier(lab, None, colour_tol=s.colour_tol, depth_step=s.depth_step_m,
-                                        l_weight=s.colour_l_weight)
-    labels = coherent_segments(candidate & ~barrier, lab, depth, colour_tol=s.colour_tol,
+    depth_edge = depth_steps(depth, s.depth_step_m, s.depth_noise_per_m2)
+    barrier, conv, cues = _surface_barrier(depth, intrinsics, candidate, s)
+    barrier |= depth_edge
+    if s.split_on_colour:
+        barrier |= edge_barrier(lab, None, colour_tol=s.colour_tol, depth_step=s.depth_step_m,
+                                l_weight=s.colour_l_weight)
+    labels = coherent_segments(candidate & ~barrier, lab, depth,
+                               colour_tol=s.colour_tol if s.split_on_colour else np.inf,
                                depth_step=s.depth_step_m, l_weight=s.colour_l_weight)
+    notes.append("regions: " + cues)
     flat_px = 0
 
     def what_is_there(u: int, v: int) -> str:
@@ -202,18 +237,25 @@ def segment_by_depth_plane(rgb: np.ndarray, depth: np.ndarray, intrinsics: Camer
         notes.append(f"an in-point is on a flat object lying on the plane (within min_height_m): took its "
                      f"colour region there ({flat_px} px)")
     surface = Surface(depth, height, intrinsics, plane.coefficients[:3]) if plane is not None else None
-    growth = grow_object(labels, seeds, lab, depth, surface, s, s.colour_l_weight)
+    growth = grow_object(labels, seeds, lab, depth, surface, s, s.colour_l_weight, convexity=conv)
     kept = growth.kept
     mask = np.isin(labels, sorted(kept))
     if growth.joined:
         notes.append(f"joined {len(growth.joined)} region(s) of another colour that continue the object's surface "
                      f"(join_other_colours): " + "; ".join(j.describe(s.min_seam_ratio) for j in growth.joined))
+    if growth.smooth_px:
+        notes.append(f"joined {len(growth.smooth_px)} region(s) of another colour ({sum(growth.smooth_px)} px) that "
+                     f"continue the object's surface: no depth step and no concave crease at the seam")
     if growth.touching_px:
-        notes.append(f"cut off {len(growth.touching_px)} adjacent region(s) of another colour or height "
-                     f"({sum(growth.touching_px)} px: a depth edge or a narrow contact) as not the target; "
+        notes.append(f"cut off {len(growth.touching_px)} adjacent region(s) "
+                     f"({sum(growth.touching_px)} px: a depth edge, a concave crease or a narrow contact) as "
+                     f"not the target; "
                      f"add an in-point on any that belong to it")
     background = [lab[on_plane].mean(axis=0)] if on_plane.any() else []
-    mask, big_other, grown = _refine(mask, labels, kept, lab, np.ones_like(valid), background, s)
+    with np.errstate(invalid="ignore"):  # the edge growth never takes pixels lying on the table
+        fringe = (~(valid & (np.abs(height) < s.fringe_min_height_m)) if plane is not None and not flat_px
+                  else np.ones_like(valid))
+    mask, big_other, grown = _refine(mask, labels, kept, lab, fringe, background, s)
     mask, filled = fill_holes(mask, fillable=~on_plane, max_area=s.max_hole_px)
     if grown or filled:
         notes.append(f"added {grown} px along the edges or without depth (coloured like the object) "

@@ -101,3 +101,71 @@ def height_map(depth: np.ndarray, intrinsics: CameraIntrinsics, plane: PlaneFit)
     vv, uu = np.mgrid[0:h, 0:w]
     pts = intrinsics.deproject(uu, vv, depth)
     return (pts @ plane.coefficients[:3] + plane.coefficients[3]).astype(np.float32)
+
+
+def fit_planes(depth: np.ndarray, intrinsics: CameraIntrinsics, *, threshold: float = 0.008,
+               max_planes: int = 4, min_fraction: float = 0.05, seed: int = 0) -> list[PlaneFit]:
+    """Up to ``max_planes`` planes, largest first: RANSAC, then again on what the planes so far
+    leave over, while a plane still holds ``min_fraction`` of the valid pixels (a table, the
+    floor, a chair's seat)."""
+    vs, us = np.nonzero(np.isfinite(depth))
+    pts = intrinsics.deproject(us, vs, depth[vs, us])
+    left = np.ones(len(pts), bool)
+    planes: list[PlaneFit] = []
+    for i in range(max_planes):
+        fit = fit_plane_ransac(pts[left], threshold=threshold, seed=seed + i)
+        if fit is None:
+            break
+        inl = np.abs(fit.height(pts)) < threshold
+        share = float((inl & left).sum()) / max(len(pts), 1)
+        if share < min_fraction:
+            break
+        planes.append(PlaneFit(fit.coefficients, share, len(pts)))
+        left &= ~inl
+    return planes
+
+
+def support_plane_under(planes: list[PlaneFit], depth: np.ndarray, intrinsics: CameraIntrinsics,
+                        in_points: list[tuple[int, int]], *, threshold: float, max_height_m: float,
+                        below_tol_m: float, window_m: float, min_window_share: float
+                        ) -> tuple[PlaneFit | None, str]:
+    """The plane the clicked object stands on: of the ``planes``, those the in-points are not
+    below (by more than ``below_tol_m``) nor higher than ``max_height_m`` above, holding at
+    least ``min_window_share`` of the valid pixels within ``window_m`` (on the object's scale
+    at its depth) of the in-points; the one holding most of them. So a table wins over the
+    larger floor or carpet around it. Returns (plane or None, why)."""
+    h, w = depth.shape
+    clicks = []
+    for u, v in in_points:
+        win = depth[max(v - 2, 0):v + 3, max(u - 2, 0):u + 3]
+        if np.isfinite(win).any():
+            clicks.append((u, v, float(np.nanmedian(win))))
+    if not clicks:
+        return None, "no valid depth at the in-points"
+    z = float(np.median([c[2] for c in clicks]))
+    r = int(window_m * intrinsics.fx / z)
+    u0 = max(min(c[0] for c in clicks) - r, 0)
+    v0 = max(min(c[1] for c in clicks) - r, 0)
+    u1 = min(max(c[0] for c in clicks) + r + 1, w)
+    v1 = min(max(c[1] for c in clicks) + r + 1, h)
+    sub = depth[v0:v1, u0:u1]
+    vs, us = np.nonzero(np.isfinite(sub))
+    near = intrinsics.deproject(us + u0, vs + v0, sub[vs, us])
+    click_pts = intrinsics.deproject(np.array([c[0] for c in clicks]), np.array([c[1] for c in clicks]),
+                                     np.array([c[2] for c in clicks]))
+    best, best_share, why = None, 0.0, []
+    for i, plane in enumerate(planes):
+        hc = plane.height(click_pts)
+        share = float((np.abs(plane.height(near)) < threshold).mean()) if len(near) else 0.0
+        if hc.min() < -below_tol_m:
+            why.append(f"plane {i + 1}: the in-points are below it")
+        elif hc.max() > max_height_m:
+            why.append(f"plane {i + 1}: the in-points are {hc.max():.2f} m above it")
+        elif share < min_window_share:
+            why.append(f"plane {i + 1}: {share:.0%} of the pixels around the in-points")
+        elif share > best_share:
+            best, best_share = plane, share
+    if best is None:
+        return None, "; ".join(why) or "no plane found"
+    return best, (f"the plane under the in-points: {best_share:.0%} of the valid pixels within "
+                  f"{window_m:g} m of them, {best.inlier_fraction:.0%} of the frame")

@@ -22,6 +22,8 @@ class Seam:
 
     step_m: float  # median |depth step| across the boundary, m
     pixels: np.ndarray  # flat indices of both sides' boundary pixels facing the other with a step < depth_step
+    concave_share: float = 0.0  # share of the facing pixel pairs across it on a concave crease
+    convexity: float = 0.0  # median local convexity across it (surface.convexity): < 0 concave
 
 
 @dataclass
@@ -55,8 +57,8 @@ def _boundary(labels: np.ndarray) -> np.ndarray:
     return (labels >= 0) & ((pad[:-2, 1:-1] != c) | (pad[2:, 1:-1] != c) | (pad[1:-1, :-2] != c) | (pad[1:-1, 2:] != c))
 
 
-def segment_seams(labels: np.ndarray, depth: np.ndarray | None, *, gap: int, depth_step: float
-                  ) -> dict[tuple[int, int], Seam]:
+def segment_seams(labels: np.ndarray, depth: np.ndarray | None, *, gap: int, depth_step: float,
+                  convexity: np.ndarray | None = None, crease_tol: float = 0.7) -> dict[tuple[int, int], Seam]:
     """Segment pairs (a < b) whose boundary pixels come within ``gap`` pixels of each other
     along a row or column: the median camera-depth step there and the boundary pixels (of
     both sides) that continue in depth (step < ``depth_step``). Depth, not height above the
@@ -67,7 +69,10 @@ def segment_seams(labels: np.ndarray, depth: np.ndarray | None, *, gap: int, dep
         return {}
     edge = _boundary(labels)
     idx = np.arange(h * w, dtype=np.int64).reshape(h, w)
-    xs, ys, ps, steps = [], [], [], []
+    xs, ys, ps, steps, convex = [], [], [], [], []
+    # the lowest convexity next to each pixel (pixels on a crease are in no segment)
+    near = (cv2.erode(np.nan_to_num(convexity, nan=0.0), np.ones((3, 3), np.uint8)) if convexity is not None
+            else None)
     for k in range(1, gap + 1):
         lo, hi = (slice(None), slice(0, -k)), (slice(None), slice(k, None))
         up, down = (slice(0, -k), slice(None)), (slice(k, None), slice(None))
@@ -79,6 +84,8 @@ def segment_seams(labels: np.ndarray, depth: np.ndarray | None, *, gap: int, dep
             ps.append(idx[src][sel])
             steps.append(np.abs(depth[src][sel] - depth[dst][sel]) if depth is not None
                          else np.zeros(int(sel.sum()), np.float32))
+            if near is not None:
+                convex.append(np.minimum(near[src][sel], near[dst][sel]))
     x, y = np.concatenate(xs).astype(np.int64), np.concatenate(ys).astype(np.int64)
     p, st = np.concatenate(ps), np.concatenate(steps)
     if len(x) == 0:
@@ -93,9 +100,16 @@ def segment_seams(labels: np.ndarray, depth: np.ndarray | None, *, gap: int, dep
     pix = np.unique(key[cont] * (h * w) + p[cont])
     pair_of = pix // (h * w)
     bounds = np.searchsorted(pair_of, uniq), np.searchsorted(pair_of, uniq, side="right")
+    share, conv = np.zeros(len(uniq)), np.zeros(len(uniq))
+    if convex:
+        cv = np.concatenate(convex)[order]
+        share = np.add.reduceat((cv < -crease_tol).astype(np.float64), start) / count
+        order2 = np.lexsort((cv, key_s))
+        conv = cv[order2][start + (count - 1) // 2]
     seams: dict[tuple[int, int], Seam] = {}
-    for kk, m, i0, i1 in zip(uniq.tolist(), median.tolist(), *bounds):
-        seams[divmod(kk, n)] = Seam(step_m=float(m), pixels=pix[i0:i1] % (h * w))
+    for kk, m, i0, i1, sh, cx in zip(uniq.tolist(), median.tolist(), *bounds, share.tolist(), conv.tolist()):
+        seams[divmod(kk, n)] = Seam(step_m=float(m), pixels=pix[i0:i1] % (h * w), concave_share=sh,
+                                    convexity=float(cx))
     return seams
 
 
@@ -144,6 +158,7 @@ class Growth:
     kept: set[int]
     touching_px: list[int] = field(default_factory=list)  # sizes of the adjacent regions left out
     joined: list[Joined] = field(default_factory=list)  # the regions of another colour joined by depth
+    smooth_px: list[int] = field(default_factory=list)  # sizes of the regions of another colour joined smoothly
 
 
 @dataclass(frozen=True)
@@ -165,7 +180,7 @@ class Joined:
 
 
 def grow_object(labels: np.ndarray, seeds: set[int], lab: np.ndarray, depth: np.ndarray | None,
-                surface: Surface | None, s: Any, l_weight: float) -> Growth:
+                surface: Surface | None, s: Any, l_weight: float, convexity: np.ndarray | None = None) -> Growth:
     """Grow the in-points' segments (all kept) over their neighbours (``depth``: camera depth
     or None for colour only; ``surface``: the geometry, None without a support plane).
 
@@ -196,7 +211,9 @@ def grow_object(labels: np.ndarray, seeds: set[int], lab: np.ndarray, depth: np.
     counts = np.bincount(flat[flat >= 0], minlength=n)
     core = core_sizes(labels)
     means = segment_means(labels, lab)
-    seams = segment_seams(labels, depth, gap=s.edge_band_px, depth_step=s.depth_step_m)
+    seams = segment_seams(labels, depth, gap=s.edge_band_px, depth_step=s.depth_step_m, convexity=convexity,
+                          crease_tol=s.crease_tol)
+    crease = convexity
     neighbours: dict[int, list[tuple[int, Seam]]] = {}
     for (a, b), seam in seams.items():
         neighbours.setdefault(a, []).append((b, seam))
@@ -232,8 +249,14 @@ def grow_object(labels: np.ndarray, seeds: set[int], lab: np.ndarray, depth: np.
                 continue
             tiny = core[nb] <= s.small_segment_px
             close = colour_distance(means[nb][None], means[root[cur]][None], l_weight)[0] < s.colour_tol
-            if close and (seam.step_m < s.depth_step_m or tiny):
+            concave = crease is not None and seam.concave_share >= s.max_concave_share
+            smooth = seam.step_m < s.depth_step_m and not concave
+            if close and (tiny or smooth):
                 root[nb] = root[cur]
+            elif crease is not None and smooth and not tiny and s.join_other_colours and \
+                    seam.convexity >= -s.other_colour_concavity:
+                root[nb] = nb  # another colour on the same smooth surface (a label, a lid's rim)
+                out.smooth_px.append(int(counts[nb]))
             elif not tiny and by_depth and (joined := continues_surface(nb)) is not None:
                 root[nb] = nb
                 out.joined.append(joined)
