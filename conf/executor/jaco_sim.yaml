@@ -1,4 +1,4 @@
-# Simulated Kinova Jaco 2 (j2n6s300) in SAPIEN: home -> pre-grasp (min-jerk), descend, close, lift, hold. Needs scene=sim.
+# Simulated Kinova Jaco 2 (j2n6s300) in SAPIEN: home -> pre-grasp (planned around the observed scene, motion=planned), descend, close, lift, hold. Needs scene=sim.
 # Parameters and their defaults: plugins/executor/jaco_sim.py (JacoSim.Params).
 defaults:
   - /schema/executor/jaco_sim@_here_
