@@ -9,7 +9,9 @@ a robot stack consumes::
     {"camera": PoseStamped, "base": PoseStamped (when camera_to_base is known),
      "world": PoseStamped (when the camera file gave camera_to_world),
      "gripper_opening_m": ..., "approach": {"camera": Vector3, "base": ...},
-     "closing": {...}, "convention": "..."}
+     "closing": {...}, "strategy": "top_down" | ..., "score": ... (None: not scored),
+     "candidates": [the same fields for the planner's next ranked grasps on the part, "rank" 2, 3, ...],
+     "convention": "..."}
 
 with the field names of ROS 2 messages (``header.stamp.sec/nanosec``, ``header.frame_id``,
 ``pose.position.x/y/z``, ``pose.orientation.x/y/z/w``). Quaternions are unit length with
@@ -121,7 +123,11 @@ def robot_grasp_pose(grasp: Mapping[str, Any], *, camera_to_base: Any = None,
         approach["world"], closing["world"] = _vector(r_w[:, 2]), _vector(r_w[:, 0])
     out.update(gripper_opening_m=float(grasp["width_m"]), approach=approach, closing=closing,
                feasible=bool(grasp.get("feasible", True)), node_id=grasp.get("node_id"),
-               convention=CONVENTION)
+               strategy=grasp.get("strategy", "top_down"), score=grasp.get("score"), convention=CONVENTION)
+    if grasp.get("candidates"):  # the planner's other ranked grasps on the same part (planner=six_dof)
+        out["candidates"] = [{"rank": k, **{key: v for key, v in robot_grasp_pose(
+            {**c, "candidates": []}, camera_to_base=camera_to_base, frames=frames, stamp_s=stamp_s).items()
+            if key != "convention"}} for k, c in enumerate(grasp["candidates"], start=2)]
     return out
 
 
