@@ -94,7 +94,7 @@ class JacoSim(Executor):
         collision_margin_m: float = Field(0.01, ge=0, le=0.05, description=(
             "clearance the arm keeps from the observed scene and the table, m"))
         hand_margin_m: float = Field(0.0, ge=0, le=0.05, description=(
-            "clearance the hand keeps from the neighbours (what is off the object's mask) on the descent "
+            "clearance the palm keeps from the neighbours (what is off the object's mask) on the descent "
             "and lift, m"))
         mask_margin_px: int = Field(4, ge=0, le=30, description=(
             "pixels around the object's mask left out of the neighbours (stereo depth smears at edges)"))

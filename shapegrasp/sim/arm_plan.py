@@ -4,12 +4,13 @@ The collision model is built once per observation (:class:`ArmPlanner`): the Jac
 shapes (:mod:`.collision`) against the table at the observed support height and the depth
 image back-projected to columns standing on it (``scene``: every observed pixel;
 ``neighbours``: the pixels off the target object's mask, dilated by ``mask_margin_px``, for the
-hand, which must reach the object). Never the simulator's own geometry.
+palm, which must come close to the object). Never the simulator's own geometry.
 
 Per grasp pose: IK for the pre-grasp, the straight descent and the lift (:func:`.grasp_plan.plan`,
 the planned thumb side first); the descent is checked state by state (arm against the table
-and the scene, hand against the neighbours), so is the lift (arm against the scene, fingers
-closed); then OMPL's RRTConnect plans home -> pre-grasp in joint space (:mod:`.motion`), every
+and the scene, palm against the neighbours; the fingers are not checked there: they land beside
+the part, in gaps the camera does not resolve, which is the grasp planner's check), so is the
+lift (fingers closed); then OMPL's RRTConnect plans home -> pre-grasp in joint space (:mod:`.motion`), every
 link against the table and the whole scene. A pose whose every path collides comes back with
 the reason of the last check that failed.
 """
@@ -21,16 +22,19 @@ from typing import Any
 
 import numpy as np
 
-from .collision import ARM, HAND, TABLE, CollisionChecker, scene_cloud
+from .collision import ARM, FINGERS, HAND, TABLE, CollisionChecker, scene_cloud
 from .grasp_plan import EpisodeConfig, Plan, grasp_target, plan
 from .handle import SimulationHandle
 from .jaco import Jaco
 from .motion import first_collision, plan_joint_path
 
 SCENE, NEIGHBOURS = "scene", "neighbours"
-APPROACH = {ARM: (TABLE, SCENE), HAND: (TABLE, SCENE)}  # home -> pre-grasp
-DESCENT = {ARM: (TABLE, SCENE), HAND: (NEIGHBOURS,)}  # pre-grasp -> grasp: the hand goes round the object
-LIFT = {ARM: (SCENE,), HAND: (NEIGHBOURS,)}  # grasp -> lifted (the table is left behind)
+APPROACH = {ARM: (TABLE, SCENE), HAND: (TABLE, SCENE), FINGERS: (TABLE, SCENE)}  # home -> pre-grasp
+# pre-grasp -> grasp and grasp -> lifted: the palm must keep off the neighbours; the fingers go down
+# beside the part into gaps a camera does not resolve (the grasp planner's check), and the table
+# is the grasp target's own concern (grasp_depth_m, table_clearance_m)
+DESCENT = {ARM: (TABLE, SCENE), HAND: (NEIGHBOURS,)}
+LIFT = {ARM: (SCENE,), HAND: (NEIGHBOURS,)}
 
 
 @dataclass
@@ -82,7 +86,7 @@ class ArmPlanner:
         self.jaco = Jaco(new_scene(handle.timestep, render=False), robot_base(handle))
         depth, K, C = observation.depth, observation.intrinsics, observation.camera_to_world
         clouds = {SCENE: scene_cloud(depth, K, C, voxel_m=cfg.voxel_m)}
-        # without the object's mask the hand is not checked on the descent: nothing tells it from the rest
+        # without the object's mask the palm is not checked on the descent: nothing tells it from the rest
         if mask is not None:
             clouds[NEIGHBOURS] = scene_cloud(depth, K, C, voxel_m=cfg.voxel_m / 2,
                                              exclude=_dilate(np.asarray(mask, dtype=bool), cfg.mask_margin_px))
@@ -91,7 +95,7 @@ class ArmPlanner:
                                         margins={NEIGHBOURS: cfg.hand_margin_m})
         self.setup_s = time.perf_counter() - t0
         self.summary = {"observed_table_z": round(self.table_z, 4), "setup_s": round(self.setup_s, 3),
-                        "boxes": dict(self.checker.n_boxes), "hand_checked_on_descent": mask is not None}
+                        "boxes": dict(self.checker.n_boxes), "palm_checked_on_descent": mask is not None}
 
     def plan(self, T_grasp: np.ndarray, ep: EpisodeConfig, seed: int) -> tuple[Plan | None, str, dict[str, Any]]:
         """(plan, why not, details) for the grasp ``T_grasp`` (4x4 world, before ``grasp_depth_m``)."""

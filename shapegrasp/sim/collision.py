@@ -13,8 +13,8 @@ table the highest observed point, filled down to the table (a camera sees a thin
 one side; what rests on a table fills the space below what is seen of it). Pixels of the
 object being grasped (its mask) can be left out of a cloud: the hand must reach them.
 
-A check names what each group of links is tested against (:data:`ARM`, :data:`HAND`: the
-palm and fingers): ``{"arm": ("table", "scene"), "hand": ("neighbours",)}``.
+A check names what each group of links is tested against (:data:`ARM`: links 1-6, :data:`HAND`:
+the palm, :data:`FINGERS`): ``{"arm": ("table", "scene"), "hand": ("neighbours",)}``.
 """
 from __future__ import annotations
 
@@ -24,10 +24,10 @@ from typing import Any
 
 import numpy as np
 
-from .jaco import HAND_LINKS, N_ARM, Jaco, pose_to_matrix
+from .jaco import FINGER_LINKS, N_ARM, Jaco, pose_to_matrix
 from .jaco_urdf import ASSET
 
-ARM, HAND = "arm", "hand"  # the link groups a check names
+ARM, HAND, FINGERS = "arm", "hand", "fingers"  # the link groups a check names: links 1-6, the palm, the fingers
 TABLE = "table"
 
 # links that stand on the table (the base) and whose contact with it is no collision
@@ -141,7 +141,8 @@ class CollisionChecker:
         self.shapes = []
         for name, geom, T in urdf_shapes():
             self.shapes.append((jaco.link_index[name], name, T, fcl.CollisionObject(geom, fcl.Transform())))
-        self.group = {name: HAND if name in HAND_LINKS else ARM for _, name, _, _ in self.shapes}
+        self.group = {name: FINGERS if name in FINGER_LINKS else HAND if name == "j2n6s300_end_effector" else ARM
+                      for _, name, _, _ in self.shapes}
         self.managers: dict[str, Any] = {}
         self.table_z = next(iter(clouds.values())).table_z if clouds else None
         # everything at or below the table top (plus the margin) is table: z <= table_z + margin
@@ -199,8 +200,8 @@ class CollisionChecker:
                    self_check: bool = True, first: bool = True) -> list[str]:
         """What the arm at ``arm_q`` collides with, as 'link -> table|self:<link>|<cloud>' (empty: free).
 
-        ``against`` maps a link group (``arm``, ``hand``) to what it is checked against: ``table``
-        and cloud names."""
+        ``against`` maps a link group (``arm``, ``hand``, ``fingers``) to what it is checked
+        against: ``table`` and cloud names."""
         import fcl
 
         self.checks += 1

@@ -9,7 +9,7 @@ from support.plugins import build_plugin, make_context
 from support.sim_objects import box_spec, episode_config, top_down
 
 from shapegrasp.artifacts import GraspPose, ObjectMask, Observation
-from shapegrasp.sim.collision import ARM, HAND, TABLE, CollisionChecker, SceneCloud, scene_cloud
+from shapegrasp.sim.collision import ARM, FINGERS, HAND, TABLE, CollisionChecker, SceneCloud, scene_cloud
 from shapegrasp.sim.handle import PlacedObject, SimulationHandle
 from shapegrasp.sim.object_spec import ObjectSpec, PartSpec
 
@@ -112,7 +112,7 @@ def test_the_planned_path_goes_round_the_neighbour_and_the_lift_succeeds(tmp_pat
     assert out.lift_height_m > 0.05 and out.pinched and out.tried == []
     motion = out.details["motion"]
     assert motion["planner"] == "RRTConnect" and not motion["direct"] and motion["waypoints"] > 2
-    assert motion["hand_checked_on_descent"] and motion["boxes"]["scene"] > 10
+    assert motion["palm_checked_on_descent"] and motion["boxes"]["scene"] > 10
     assert max(out.details["neighbours_moved_m"].values()) < 0.005  # the tower was not touched
     phases = out.trajectory["phases"]
     assert [p["phase"] for p in phases] == ["approach", "descend", "close", "lift"]
@@ -124,8 +124,8 @@ def test_the_planned_path_goes_round_the_neighbour_and_the_lift_succeeds(tmp_pat
 def test_a_grasp_whose_every_path_collides_gives_way_and_says_why(tmp_path):
     handle = _blocked_world()
     obs, mask = _observe(handle)
-    # into the tower's top: its pre-grasp and descent run through what the camera saw
-    buried = _grasp(top_down((TOWER_X, 0.0, 0.20), (0.0, 1.0)), node="n0", label="body")
+    # 12 cm down into the tower: its pre-grasp and descent run through what the camera saw
+    buried = _grasp(top_down((TOWER_X, 0.0, 0.10), (0.0, 1.0)), node="n0", label="body")
     ok = _grasp(top_down((0.0, 0.0, 0.04), (0.0, 1.0)), node="n1", label="body")
     buried.alternatives = [ok]
     ex = build_plugin("executor", "jaco_sim", context=make_context(tmp_path), hold_s=0.3, gif_frames=0,
@@ -150,7 +150,7 @@ def test_self_collision_pairs_exclude_neighbours_and_home_touching_links():
     checker = CollisionChecker(Jaco(new_scene(1 / 250, render=False), base), {})
     names = {(checker.shapes[i][1], checker.shapes[k][1]) for i, k in checker.self_pairs}
     assert ("j2n6s300_link_1", "j2n6s300_link_2") not in names and len(names) > 20
-    assert checker.collisions(HOME, {ARM: (TABLE,), HAND: (TABLE,)}) == []
+    assert checker.collisions(HOME, {ARM: (TABLE,), HAND: (TABLE,), FINGERS: (TABLE,)}) == []
     folded = HOME.copy()
     folded[1] += 2.0  # the shoulder swings the hand down onto the base
     assert checker.jaco.within_limits(folded)
