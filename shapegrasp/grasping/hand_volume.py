@@ -11,12 +11,14 @@ along y, centred), the two fingers on -x (centred at y = +-``finger_spread``/2),
 On the way in the hand travels ``pregrasp`` along z, so its volumes are swept that far back.
 
 A candidate collides when at least ``min_hits`` observed points (object or neighbours) lie in
-the swept finger boxes (grown by ``clearance``) or the swept palm, or when a finger or the palm
+the swept finger boxes (grown by ``clearance`` outwards, along y and z, not into the opening) or
+the swept palm, or when a finger or the palm
 would go below the support plane. Between the fingers (the closing box: ``max_opening`` wide,
 the pads' band along y, from ``pad_band`` outside the planned surface point to ``pad_reach``
 beyond the pinch point along z) the points give the span
 the fingers close on; each pad closes until it meets the material in its own band (the thumb
-and at least one finger must meet some), and where the thumb's single pad lands the outline must
+and at least one finger must meet some, at least half of each pad's contacts on the chosen
+part), and where the thumb's single pad lands the outline must
 be nearly square to the closing direction (a pad meeting a box's corner diagonally slips; the
 two fingers opposite may meet a round body aslant, as a tripod grip does).
 """
@@ -81,9 +83,10 @@ def _finger_boxes(g: HandGeometry, opening: float, z_lo: float, z_hi: float, gro
     """(lo, hi) corners (2, 3) of the thumb's and the two fingers' boxes in the gripper frame."""
     half = opening / 2.0
     hw = g.finger_width / 2.0 + grow
-    boxes = [np.array([[half - grow, -hw, z_lo], [half + g.finger_thickness + grow, hw, z_hi]])]
+    # grown outwards and along y and z, not inwards: what lies inside the opening is what the pads hold
+    boxes = [np.array([[half, -hw, z_lo], [half + g.finger_thickness + grow, hw, z_hi]])]
     for y in (g.finger_spread / 2.0, -g.finger_spread / 2.0):
-        boxes.append(np.array([[-half - g.finger_thickness - grow, y - hw, z_lo], [-half + grow, y + hw, z_hi]]))
+        boxes.append(np.array([[-half - g.finger_thickness - grow, y - hw, z_lo], [-half, y + hw, z_hi]]))
     return boxes
 
 
@@ -169,6 +172,8 @@ def check_candidate(scene: SceneCloud, local_idx: np.ndarray, position: np.ndarr
                        float((side_lab == NEIGHBOUR).mean())))
         if name == "thumb":  # the two fingers may meet a round body aslant, as a tripod does
             slants.append(_pad_slant(pts_b[band], pick, 0.0))
+    if shares and min(sh[0] for sh in shares) < 0.5:
+        out.failures.append("a pad would land off the chosen part (less than half of its contacts on it)")
     for name, ok in touching.items():
         if not ok:
             out.failures.append(f"the {name}{'' if name == 'thumb' else 's'}' pad{'' if name == 'thumb' else 's'} "
