@@ -1,12 +1,9 @@
 """2D convex decomposition: the mask's outline as a thin slab mesh, split by CoACD."""
 from __future__ import annotations
 
-from pydantic import Field
-
 from shapegrasp.artifacts import Decomposition, ObjectMask, Observation
-from shapegrasp.decomposition.mask_decomposition import decompose_mask
+from shapegrasp.decomposition.mask_decomposition import MaskDecompositionSettings, decompose_mask
 from shapegrasp.decomposition.pictures import write_parts_picture
-from shapegrasp.decomposition.settings import CoacdSearchParams
 from shapegrasp.registry import register
 from shapegrasp.stage_kinds import Decomposer2D
 
@@ -18,9 +15,8 @@ class Coacd2D(Decomposer2D):
     back to an image polygon clipped to the object
     (:func:`shapegrasp.decomposition.mask_decomposition.decompose_mask`). Writes parts_2d.png."""
 
-    class Params(CoacdSearchParams):
-        gamma_start: float = Field(0.15, gt=0, le=1, description="first CoACD concavity threshold tried")
-        thickness: float = Field(0.05, gt=0, description="slab thickness relative to the object's longer side")
+    Params = MaskDecompositionSettings  # each parameter and its default: the library's settings class
+    params: MaskDecompositionSettings
 
     last_timings: dict[str, float]  # seconds per step of the last run (read by the benchmark)
 

@@ -1,25 +1,33 @@
 """C2D: the mask's outline as a thin slab mesh, split by CoACD down the threshold schedule.
 
-The parameters ``p`` are the ``coacd_2d`` decomposer plugin's ``Params`` (a
-:class:`~shapegrasp.decomposition.settings.CoacdSearchParams` with ``thickness``).
+Its settings are :class:`MaskDecompositionSettings` (the ``coacd_2d`` decomposer plugin's
+``Params``).
 """
 from __future__ import annotations
 
 import time
 from pathlib import Path
-from typing import Any
 
 import numpy as np
+from pydantic import Field
 
 from ..artifacts import Decomposition
 from .cached_coacd import CachedCoacd
 from .mask_polygon import mask_to_polygon
 from .part_polygons import Candidate, image_polygon
+from .settings import CoacdSearchParams
 from .slab_mesh import slab_mesh
 from .threshold_search import search_threshold
 
 
-def decompose_mask(mask: np.ndarray, p: Any, cache_dir: Path | None) -> tuple[Decomposition, dict[str, float]]:
+class MaskDecompositionSettings(CoacdSearchParams):
+    """The 2D decomposition's settings: the shared search and CoACD settings, and the slab."""
+
+    thickness: float = Field(0.05, gt=0, description="slab thickness relative to the object's longer side")
+
+
+def decompose_mask(mask: np.ndarray, p: MaskDecompositionSettings, cache_dir: Path | None
+                   ) -> tuple[Decomposition, dict[str, float]]:
     """Outline the mask (simplified polygon with its real holes), extrude it into a slab of
     unit size, run CoACD down the threshold schedule, and map each part's hull back to an
     image polygon clipped to the object. Returns the decomposition and seconds per step."""

@@ -13,7 +13,8 @@ to about 30 degrees above the table.
    (:mod:`.column_parts`); each pixel goes to the part of the column its point stands in
    (``part_outline``), polygons clipped to the mask (:mod:`.visible_parts`).
 
-The parameters ``p`` are the ``coacd_3d`` decomposer plugin's ``Params``.
+Its settings are :class:`PointDecompositionSettings` (the ``coacd_3d`` decomposer plugin's
+``Params``).
 """
 from __future__ import annotations
 
@@ -21,9 +22,10 @@ import math
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Literal
 
 import numpy as np
+from pydantic import Field
 from scipy.spatial import ConvexHull
 
 from ..artifacts import CameraIntrinsics, Decomposition
@@ -33,11 +35,66 @@ from .column_solid import SolidStats, build_solid
 from .depth_completion import completed_points
 from .mask_polygon import mask_to_polygon
 from .part_polygons import Candidate, image_polygon
+from .settings import CoacdSearchParams
 from .support_lattice import SupportFrame, build_lattice
 from .threshold_search import search_threshold
 from .visible_parts import labelled_polygons, subsample_grid, visible_polygons
 from .voxel_convexity import VoxelJudge
 from .voxel_mesh import boundary_mesh, make_well_composed
+
+
+class PointDecompositionSettings(CoacdSearchParams):
+    """The 3D decomposition's settings: a coarser search schedule than the 2D branch's, and
+    the completion, lattice, solid, convexity gate and part outline of the module docstring."""
+
+    gamma_start: float = Field(0.2, gt=0, le=1, description="first CoACD concavity threshold tried")
+    gamma_step: float = Field(0.05, gt=0, description=(
+        "how much gamma is lowered per try (coarse: a split convex body is merged back by the voxel "
+        "test, not by a finer schedule)"))
+    gamma_floor: float = Field(0.05, gt=0, le=1, description=(
+        "lowest gamma tried; below 0.05 CoACD cuts the voxel solid's noise (the 2D branch keeps 0.01)"))
+    resolution: int = Field(1000, ge=100, description="CoACD surface samples for the concavity metric")
+    depth_completion: Literal["far", "none"] = Field("far", description=(
+        "far: each mask pixel without valid depth takes the farthest valid depth around it (dropout, "
+        "occlusion bands, distrusted depth belong to the farther surface); none: measured points only"))
+    lattice_axes: Literal["auto", "area", "rect", "pca"] = Field("auto", description=(
+        "lattice x/y on the support plane: rect = the footprint's minimum-area rectangle, area = principal "
+        "axes of the footprint area, pca = of all points, auto = rect when the footprint fills rect_fill "
+        "of that rectangle, else area"))
+    rect_fill: float = Field(0.85, gt=0, le=1, description=(
+        "lattice_axes=auto takes the rectangle when the footprint covers at least this share of it"))
+    voxel_size_m: float = Field(0.0, ge=0, description=(
+        "voxel edge in metres; 0 = the footprint's longer side / grid_cells (at least min_voxel_m)"))
+    grid_cells: int = Field(32, ge=4, description="cells along the footprint's longer side when voxel_size_m is 0")
+    min_voxel_m: float = Field(0.0015, ge=0, description="smallest automatic voxel edge, m (depth noise scale)")
+    max_grid_cells: int = Field(160, ge=8, description="the voxel is coarsened so no side has more cells")
+    top_quantile: float = Field(0.97, gt=0, le=1, description=(
+        "a column's top is this quantile of its points' heights (a cell seen only through a wall "
+        "would sit below the top at a lower one)"))
+    fill_basins: bool = Field(True, description=(
+        "fill cavities of the top map enclosed by a rim (a cup's inside, dropout pits) up to the rim, "
+        "only while the voxels stay inside the silhouette cone (a through-hole stays open)"))
+    silhouette_trim: bool = Field(True, description=(
+        "remove voxels that project outside the mask (e.g. under an overhanging handle)"))
+    convexity_gate: bool = Field(True, description=(
+        "a solid that is convex enough (convex_fill, convex_depth) is one part and CoACD does not run"))
+    convex_fill: float = Field(0.92, gt=0, le=1, description=(
+        "convex enough: at least this share of the hull's voxels is solid (the gate and the part merge)"))
+    convex_depth: float = Field(0.06, ge=0, le=1, description=(
+        "convex enough: no empty hull voxel farther from the solid than this fraction of the object's "
+        "longest extent (the scale of gamma)"))
+    merge_parts: bool = Field(True, description=(
+        "greedily merge adjacent parts whose union is convex enough (undoes CoACD halving a convex body)"))
+    min_group_fraction: float = Field(0.02, ge=0, lt=1, description=(
+        "a part's connected column set smaller than this share of the columns joins its longest-bordering "
+        "neighbour"))
+    min_points: int = Field(50, ge=4, description="fewer valid object points than this: 3D unavailable")
+    part_outline: Literal["columns", "visible", "projected"] = Field("columns", description=(
+        "columns: a part's image polygon is the hull of the pixels whose points stand in its columns; "
+        "visible: of the pixels whose points lie in its 3D hull; projected: its 3D hull projected through "
+        "the intrinsics (a part under another then also covers the one on top)"))
+    max_assign_points: int = Field(20000, ge=100, description=(
+        "object points (on a regular pixel lattice) used to find which part each pixel sees"))
 
 
 @dataclass
@@ -55,7 +112,7 @@ class VoxelSolid:
 
 
 def voxel_solid(mask: np.ndarray, points: np.ndarray, pixels: np.ndarray, plane: list[float] | None,
-                intrinsics: CameraIntrinsics, p: Any) -> VoxelSolid | str:
+                intrinsics: CameraIntrinsics, p: PointDecompositionSettings) -> VoxelSolid | str:
     """Steps 1-3 of the module docstring; a string says why no solid could be built."""
     fx, fy, cx, cy = intrinsics.fx, intrinsics.fy, intrinsics.cx, intrinsics.cy
     pixels = np.asarray(pixels).astype(np.int64)
@@ -80,7 +137,7 @@ def _unavailable(why: str) -> tuple[Decomposition, dict[str, float]]:
 
 
 def decompose_points(mask: np.ndarray, points: np.ndarray, pixels: np.ndarray, plane: list[float] | None,
-                     intrinsics: CameraIntrinsics, p: Any, cache_dir: Path | None
+                     intrinsics: CameraIntrinsics, p: PointDecompositionSettings, cache_dir: Path | None
                      ) -> tuple[Decomposition, dict[str, float]]:
     """Mask + valid object points -> the 3D decomposition and seconds per step (module
     docstring). Too few points gives ``available=False`` with the reason instead of an error."""

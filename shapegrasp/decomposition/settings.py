@@ -1,16 +1,23 @@
-"""Parameters shared by the CoACD decomposers (the base of both plugins' ``Params``): the
-threshold search, the mask outline, CoACD's options, the cache."""
+"""Settings shared by the CoACD decompositions: the threshold search, the mask outline,
+CoACD's options, the cache. Each decomposition extends them with its own settings class
+(:class:`~shapegrasp.decomposition.mask_decomposition.MaskDecompositionSettings`,
+:class:`~shapegrasp.decomposition.point_decomposition.PointDecompositionSettings`), which
+its decomposer plugin takes as its ``Params``: each parameter and its default is written
+once, in the library."""
 from __future__ import annotations
 
 from typing import Any, Literal
 
-from pydantic import Field
+from pydantic import ConfigDict, Field
 
 from ..plugin import Params
 
 
 class CoacdSearchParams(Params):
-    """Threshold search, CoACD options and caching; both decomposers extend this."""
+    """Threshold search, CoACD options and caching; both decompositions' settings extend this.
+    The schedule's defaults are the 2D branch's; the 3D settings set a coarser one."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
 
     gamma_start: float = Field(0.15, gt=0, le=1, description="first CoACD concavity threshold tried")
     gamma_step: float = Field(0.025, gt=0, description="how much gamma is lowered per try")
