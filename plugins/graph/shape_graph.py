@@ -2,11 +2,9 @@
 (Paper Sec. III-B.2, SPEC step 7; the algorithm: :mod:`shapegrasp.shapes.graph_builder`)."""
 from __future__ import annotations
 
-from pydantic import Field
-
 from shapegrasp.artifacts import ObjectMask, ObjectPoints, Observation, SelectedDecomposition, ShapeGraph
 from shapegrasp.registry import register
-from shapegrasp.shapes.graph_builder import build_shape_graph
+from shapegrasp.shapes.graph_builder import ShapeGraphSettings, build_shape_graph
 from shapegrasp.stage_kinds import GraphBuilder
 
 
@@ -31,21 +29,8 @@ class ShapeGraphBuilder(GraphBuilder):
     figures are not. Degenerate parts (no area) are skipped and named in ``notes``.
     """
 
-    class Params(GraphBuilder.Params):
-        epsilon: float = Field(0.08, gt=0, le=1.0, description=(
-            "polygon simplification tolerance, as a fraction of sqrt(part area); three points left -> triangle"))
-        circle_threshold: float = Field(0.9, gt=0, le=1.0, description=(
-            "circle when area / minimum-enclosing-circle area is at least this"))
-        ellipse_margin: float = Field(0.0, ge=0, le=1.0, description=(
-            "ellipse only when its IoU with the part beats the rectangle's by more than this"))
-        contact_tolerance_px: float = Field(2.0, ge=0, description=(
-            "parts whose outlines are at most this many pixels apart are connected by an edge"))
-        extent_trim: float = Field(0.02, ge=0, lt=0.5, description=(
-            "quantile trimmed at each end when measuring a part's length / width from its points"))
-        min_points: int = Field(10, ge=1, description=(
-            "fewest valid 3D points a part needs for its cm attributes"))
-        contact_neighbors: int = Field(5, ge=1, description=(
-            "object points (nearest in the image) whose median depth places a contact end in 3D"))
+    Params = ShapeGraphSettings  # each parameter and its default: the library's settings class
+    params: ShapeGraphSettings
 
     def run(self, observation: Observation, mask: ObjectMask, object_points: ObjectPoints,
             parts: SelectedDecomposition) -> ShapeGraph:

@@ -4,20 +4,22 @@ Paper Sec. III-B.2, SPEC step 7. Node ids are ``<shape><index>`` (rect0, ellipse
 triangle3) with the index the part's position after sorting the parts by centroid u, then
 centroid v, then area (largest first), so the same parts always get the same ids.
 
-The parameters ``p`` are the ``shape_graph`` graph builder plugin's ``Params`` (see
-``plugins/graph/shape_graph.py``, where each is documented with its default).
+Its settings, each with its default, are :class:`ShapeGraphSettings` (the ``shape_graph``
+graph builder plugin's ``Params``).
 """
 from __future__ import annotations
 
 from typing import Any
 
 import numpy as np
+from pydantic import ConfigDict, Field
 from scipy.spatial import cKDTree
 from shapely.geometry import Polygon
 
 from ..artifacts import (ObjectMask, ObjectPoints, Observation, SelectedDecomposition, ShapeEdge,
                          ShapeGraph, ShapeNode)
 from ..errors import InputError
+from ..plugin import Params
 from .colors import dominant_color
 from .contacts import find_contact
 from .metric import SupportFrame, measure_on_plane, support_frame
@@ -28,8 +30,29 @@ SHORT_NAMES = {"rectangle": "rect", "ellipse": "ellipse", "circle": "circle", "t
 MIN_PART_AREA_PX = 1.0  # a part whose outline covers less than a pixel is degenerate
 
 
+class ShapeGraphSettings(Params):
+    """Primitive fitting, metric attributes and contact edges of the shape graph."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    epsilon: float = Field(0.08, gt=0, le=1.0, description=(
+        "polygon simplification tolerance, as a fraction of sqrt(part area); three points left -> triangle"))
+    circle_threshold: float = Field(0.9, gt=0, le=1.0, description=(
+        "circle when area / minimum-enclosing-circle area is at least this"))
+    ellipse_margin: float = Field(0.0, ge=0, le=1.0, description=(
+        "ellipse only when its IoU with the part beats the rectangle's by more than this"))
+    contact_tolerance_px: float = Field(2.0, ge=0, description=(
+        "parts whose outlines are at most this many pixels apart are connected by an edge"))
+    extent_trim: float = Field(0.02, ge=0, lt=0.5, description=(
+        "quantile trimmed at each end when measuring a part's length / width from its points"))
+    min_points: int = Field(10, ge=1, description=(
+        "fewest valid 3D points a part needs for its cm attributes"))
+    contact_neighbors: int = Field(5, ge=1, description=(
+        "object points (nearest in the image) whose median depth places a contact end in 3D"))
+
+
 def build_shape_graph(observation: Observation, mask: ObjectMask, object_points: ObjectPoints,
-                      parts: SelectedDecomposition, p: Any) -> ShapeGraph:
+                      parts: SelectedDecomposition, p: ShapeGraphSettings) -> ShapeGraph:
     """The shape graph of the selected decomposition (see the module docstring)."""
     h, w = observation.height, observation.width
     notes: list[str] = []
@@ -77,7 +100,7 @@ def build_shape_graph(observation: Observation, mask: ObjectMask, object_points:
 
 
 def _metric(part_pts: np.ndarray, observation: Observation, frame: SupportFrame, n_pixels: int,
-            p: Any) -> dict[str, float | None]:
+            p: ShapeGraphSettings) -> dict[str, float | None]:
     """Length, width (robust extents on the support plane) and area (pixel footprints) in cm."""
     if len(part_pts) < p.min_points:
         return {}
@@ -88,7 +111,7 @@ def _metric(part_pts: np.ndarray, observation: Observation, frame: SupportFrame,
 
 
 def _edges(nodes: list[ShapeNode], pts: np.ndarray, pix: np.ndarray, observation: Observation,
-           p: Any) -> list[ShapeEdge]:
+           p: ShapeGraphSettings) -> list[ShapeEdge]:
     """An edge per pair of touching parts; its length in cm from the depth at the contact's ends."""
     tree = cKDTree(pix.astype(np.float64)) if len(pix) else None
     k = min(p.contact_neighbors, len(pix))
