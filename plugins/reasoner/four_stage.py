@@ -1,13 +1,13 @@
 """The paper's reasoner: four prompts in one conversation with the configured ``llm``."""
 from __future__ import annotations
 
-from pydantic import Field, model_validator
+from pydantic import Field
 
 from shapegrasp.artifacts import Observation, PartReasoning, ShapeGraph
 from shapegrasp.errors import InputError
 from shapegrasp.llm import LLMBackend
 from shapegrasp.llm.transcript import Transcript
-from shapegrasp.reasoning.chain import ReasoningChain
+from shapegrasp.reasoning.chain import ChainSettings, ReasoningChain
 from shapegrasp.reasoning.prompts import PromptSet
 from shapegrasp.registry import register
 from shapegrasp.reasoning.graph_text import render_graph_text
@@ -29,19 +29,9 @@ class FourStageReasoner(Reasoner):
 
     requires = {"llm": LLMBackend}
 
-    class Params(Reasoner.Params):
-        part_identification: bool = Field(True, description="stages 1-2: name the part each node is")
-        task_reasoning: bool = Field(True, description="stage 3: free-form task reasoning before scoring")
-        use_object_name: bool = Field(True, description="give the object's name (false: 'an object')")
-        score_min: float = Field(0.0, description="lowest task score the LLM may give")
-        score_max: float = Field(10.0, description="highest task score the LLM may give")
-        max_repairs: int = Field(2, ge=0, description="re-asks after an invalid structured reply")
-        free_form_tokens: int = Field(120, ge=1, description="token budget of a free-form reply: this "
-                                      "many plus free_form_tokens_per_node for each node")
-        free_form_tokens_per_node: int = Field(50, ge=0, description="free-form budget per graph node")
-        structured_tokens: int = Field(24, ge=1, description="token budget of a structured (JSON) reply: "
-                                       "this many plus structured_tokens_per_node for each node")
-        structured_tokens_per_node: int = Field(20, ge=0, description="structured budget per graph node")
+    class Params(ChainSettings):
+        """The chain's settings and what this plugin decides before the chain runs."""
+
         tell_gripper_width: bool | None = Field(None, description="put the gripper's max width in the "
                                                 "task prompt; null: follow robot.tell_llm_gripper_width")
         include_width: bool | None = Field(None, description="per-node width in the graph text; "
@@ -49,11 +39,7 @@ class FourStageReasoner(Reasoner):
         prompts_dir: str | None = Field(None, description="folder of prompt templates replacing "
                                         "the built-in ones (shapegrasp/prompts)")
 
-        @model_validator(mode="after")
-        def _range(self) -> "FourStageReasoner.Params":
-            if self.score_max <= self.score_min:
-                raise ValueError(f"score_max ({self.score_max}) must exceed score_min ({self.score_min})")
-            return self
+    params: Params
 
     def run(self, observation: Observation, graph: ShapeGraph) -> PartReasoning:
         p = self.params

@@ -17,11 +17,40 @@ import re
 from dataclasses import dataclass
 from typing import Any
 
+from pydantic import ConfigDict, Field, model_validator
+
 from ..errors import StageError
 from ..llm.backend import LLMBackend, LLMReply, redact
 from ..llm.transcript import Transcript
+from ..plugin import Params
 from .prompts import PromptSet
 from .structured import NodeSchema, ReplyError
+
+
+class ChainSettings(Params):
+    """The chain's ablation switches, score range, repairs and token budgets (the base of the
+    ``four_stage`` reasoner plugin's ``Params``)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    part_identification: bool = Field(True, description="stages 1-2: name the part each node is")
+    task_reasoning: bool = Field(True, description="stage 3: free-form task reasoning before scoring")
+    use_object_name: bool = Field(True, description="give the object's name (false: 'an object')")
+    score_min: float = Field(0.0, description="lowest task score the LLM may give")
+    score_max: float = Field(10.0, description="highest task score the LLM may give")
+    max_repairs: int = Field(2, ge=0, description="re-asks after an invalid structured reply")
+    free_form_tokens: int = Field(120, ge=1, description="token budget of a free-form reply: this "
+                                  "many plus free_form_tokens_per_node for each node")
+    free_form_tokens_per_node: int = Field(50, ge=0, description="free-form budget per graph node")
+    structured_tokens: int = Field(24, ge=1, description="token budget of a structured (JSON) reply: "
+                                   "this many plus structured_tokens_per_node for each node")
+    structured_tokens_per_node: int = Field(20, ge=0, description="structured budget per graph node")
+
+    @model_validator(mode="after")
+    def _range(self) -> "ChainSettings":
+        if self.score_max <= self.score_min:
+            raise ValueError(f"score_max ({self.score_max}) must exceed score_min ({self.score_min})")
+        return self
 
 
 @dataclass
@@ -36,8 +65,8 @@ class ChainResult:
     calls: int = 0
 
 
-def token_budget(p: Any, n_nodes: int, *, structured: bool) -> int:
-    """The token limit of one reply: a base plus a share per node (``p``: the reasoner's Params)."""
+def token_budget(p: ChainSettings, n_nodes: int, *, structured: bool) -> int:
+    """The token limit of one reply: a base plus a share per node."""
     if structured:
         return int(p.structured_tokens + p.structured_tokens_per_node * n_nodes)
     return int(p.free_form_tokens + p.free_form_tokens_per_node * n_nodes)
@@ -59,12 +88,12 @@ def withhold_name(task: str, object_name: str) -> str:
 class ReasoningChain:
     """Runs the chain against one backend, recording every call in ``transcript``.
 
-    ``p`` is the ``four_stage`` reasoner's ``Params`` (the ablation switches, the score
-    range, ``max_repairs``); ``gripper_width_cm`` is told to the model when given, and
+    ``p``: its settings (the ablation switches, the score range, ``max_repairs``, the token
+    budgets); ``gripper_width_cm`` is told to the model when given, and
     ``attributes`` (e.g. ["hot"]) enter the task prompt.
     """
 
-    def __init__(self, backend: LLMBackend, prompts: PromptSet, transcript: Transcript, p: Any, *,
+    def __init__(self, backend: LLMBackend, prompts: PromptSet, transcript: Transcript, p: ChainSettings, *,
                  gripper_width_cm: float | None = None, attributes: list[str] | None = None) -> None:
         self.backend, self.prompts, self.transcript, self.s = backend, prompts, transcript, p
         self.gripper_width_cm = gripper_width_cm
