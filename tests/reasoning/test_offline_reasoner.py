@@ -66,7 +66,9 @@ def test_unknown_object_falls_back_to_geometry_and_says_so(offline):
     assert "geometry only" in t["messages"][2]["content"]
     generic = {p.name for p in load_knowledge().generic_parts}
     assert set(result.labels.values()) <= generic
-    assert result.labels == {"rect0": "body", "rect1": "handle"}  # the long narrow part: a handle
+    # the shape rules: a wider part across the end of the long part is its head, the long part its handle
+    assert result.labels == {"rect0": "head", "rect1": "handle"}
+    assert "rule: rect0: wider than the long part it ends" in t["messages"][2]["content"]
     assert result.top_id == "rect1"
 
 
@@ -75,7 +77,8 @@ def test_withheld_name_never_reaches_the_messages(offline):
     sent = " ".join(m["content"] for m in t["messages"] if m["role"] != "assistant")
     assert "hammer" not in sent.lower() and "hand over the object" in sent
     assert result.ablations["use_object_name"] is False
-    assert "head" not in result.labels.values()  # no name: no semantic parts
+    assert "geometry only" in t["messages"][2]["content"]  # no name: the parts come from the shape rules
+    assert result.labels == {"rect0": "head", "rect1": "handle"}
 
 
 @pytest.mark.parametrize("part_id,task_r,stages", [

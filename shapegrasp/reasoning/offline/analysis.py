@@ -39,6 +39,7 @@ class Analysis:
     reasons: dict[str, str] = field(default_factory=dict)
     decisions: list[str] = field(default_factory=list)  # the reading of the task and what followed
     notes: list[str] = field(default_factory=list)
+    shape_rules: list[str] = field(default_factory=list)  # an unknown object: the shape rules that named its nodes
 
 
 def geometric_label(g: NodeGeometry) -> str:

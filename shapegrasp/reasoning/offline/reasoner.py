@@ -4,7 +4,9 @@ Parts: each category's expected parts (``knowledge.yaml``) are matched softly ag
 nodes' geometry (size share, elongation, position along the main axis, relative width,
 orientation, shape, colour as weak evidence, what touches what); the whole labelling is
 chosen at once, so a part may take several nodes (pieces of one part) and a part may be
-missing (see ``part_assignment``). Unknown objects get geometric role names.
+missing (see ``part_assignment``). An object the knowledge does not know gets its part names from
+rules about shapes and contacts (``shape_parse``: body, handle, head, shaft, neck, cap, lid, knob,
+spout), the rest from the generic parts.
 
 Tasks: the task reader (:mod:`shapegrasp.reasoning.task_reading`) reads the intent and the
 roles of the parts the wording names; the intent (or a category's own kind of task) picks the
@@ -19,8 +21,9 @@ from .analysis import GEOMETRIC_ROLES, Analysis, geometric_labels
 from .conversation import ConversationFacts
 from .geometry import analyse
 from .knowledge import Knowledge, load_knowledge
-from .part_assignment import assign_each, assign_parts
+from .part_assignment import assign_each, assign_parts, node_fit
 from .scoring import score
+from .shape_parse import parse_shapes
 
 __all__ = ["GEOMETRIC_ROLES", "Analysis", "analyse_conversation", "geometric_labels", "rescale", "task_reader"]
 
@@ -47,8 +50,8 @@ def analyse_conversation(facts: ConversationFacts, knowledge: Knowledge | None =
     a.decisions = list(a.intent.decisions)
     if cat is not None:
         a.labels, a.fit = assign_parts(geoms, cat.parts_for(facts.task))
-    else:  # an object it does not know: the parts any object may have, and those the task names
-        a.labels, a.fit = assign_each(geoms, kb.generic_parts_for(a.vocab.parts_in(facts.task)))
+    else:  # an object it does not know: the shape rules, the parts any object may have, those the task names
+        a.labels, a.fit, a.shape_rules = label_unknown(geoms, kb, a.vocab.parts_in(facts.task))
     if facts.earlier_labels:  # the chain's own stage-2 answer is what the scores must follow
         a.labels = {g.id: facts.earlier_labels.get(g.id, a.labels.get(g.id, "")) for g in geoms}
     a.task_type, a.task_phrase = _task_type(a.intent.kind, ttype, cat), phrase
@@ -61,6 +64,32 @@ def analyse_conversation(facts: ConversationFacts, knowledge: Knowledge | None =
                        f"the parts are scored as for picking it up")
     score(a, kb)
     return a
+
+
+def label_unknown(geoms, kb: Knowledge, named: list[str]) -> tuple[dict[str, str], dict[str, float], list[str]]:
+    """Labels of an object the knowledge does not know: the shape rules (``shape_parse``) name
+    what they recognise, the generic parts' soft match (with the parts the task names) the rest.
+    A cover the task names (a lid, a cap) that no node then carries is the compact round body:
+    seen from above, a lid is all one sees of what it covers."""
+    labels, fit = assign_each(geoms, kb.generic_parts_for(named))
+    shaped, why = parse_shapes(geoms)
+    for gid, name in shaped.items():
+        labels[gid], fit[gid] = name, 0.8
+    wmax = max((g.width_px for g in geoms), default=1.0) or 1.0
+    for owner in dict.fromkeys(kb.part_of(n) for n in named):
+        part = kb.generic_part(owner)
+        if part is None or part.role != "cover" or owner in labels.values():
+            continue
+        for g in geoms:
+            if _round_top(g, shaped):
+                labels[g.id], fit[g.id] = owner, float(node_fit(g, part, None, wmax))
+                why.append(f"{g.id}: the task names a {owner}; seen from above it covers the round body -> {owner}")
+    return labels, fit, why
+
+
+def _round_top(g, shaped: dict[str, str]) -> bool:
+    """A compact round body: seen from above, what covers it (a lid) is all one sees of it."""
+    return shaped.get(g.id) == "body" and g.shape in ("circle", "ellipse") and g.elongation < 1.6
 
 
 def _task_type(kind: str | None, ttype: str | None, cat) -> str | None:

@@ -121,7 +121,10 @@ def apply_intent(a: Analysis, kb: Knowledge) -> None:
             set_(g, min(s, 9.5), f"the receiver takes another part; this {role_of[g.id]} part is left to hold")
     elif it.kind == "open":
         covers = [g for g in a.geoms if part_of[g.id] in COVERS or role_of[g.id] == "cover"]
-        if not covers and len(a.geoms) > 1:  # no node looks like a cover: the smaller piece at an end
+        body = min(a.geoms, key=lambda g: g.size_rank) if a.geoms else None
+        if not covers and body is not None and body.shape in ("circle", "ellipse") and body.elongation < 1.6:
+            covers = [body]  # no node looks like a cover: seen from above, a lid is the round top itself
+        elif not covers and len(a.geoms) > 1:  # ... on a longer object: the smaller piece at an end
             ends = [g for g in a.geoms if g.endness > 0.6 and g.size_rank > 0]
             covers = sorted(ends, key=lambda g: g.rel_area)[:1]
         knob = [g for g in covers if part_of[g.id] == "knob"]

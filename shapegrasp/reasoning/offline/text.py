@@ -38,10 +38,14 @@ def part_text(a: Analysis) -> str:
     lines = []
     if a.category is None:
         who = f"'{f.object_name}'" if f.object_name else "this object (its name is not given)"
-        lines.append(f"I do not know {who} as a category, so I reason from geometry only, with the "
-                     f"parts any object may have: the largest compact part is its body, a narrow part "
-                     f"fixed to it looks like a handle, a small piece in the middle on top like a knob "
-                     f"or a lid; and the parts the task names.")
+        lines.append(f"I do not know {who} as a category, so I reason from geometry only, with rules "
+                     f"about shapes: the largest part is its body; at an end of a long body a wider part "
+                     f"across it is a head (the body then its handle), a long thin one a shaft, a narrower "
+                     f"short one a neck with perhaps a cap beyond; a smaller part lying on top of another "
+                     f"is a lid, a knob or a handle over the top; an elongated part fixed to the body at "
+                     f"one end is a handle, and the thinner or tapering one opposite it a spout. Other "
+                     f"parts I match to the parts any object may have, and to the parts the task names.")
+        lines += [f"  rule: {w}." for w in a.shape_rules]
     else:
         cat = a.category
         parts = "; ".join(f"the {p.name} ({p.why})" if p.why else f"the {p.name}" for p in cat.parts)
