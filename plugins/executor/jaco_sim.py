@@ -89,13 +89,15 @@ class JacoSim(Executor):
             "whose path cannot be planned gives way to the next candidate, then the next part; direct: "
             "straight joint-space move from home, no collision model"))
         plan_time_s: float = Field(1.0, gt=0, le=30, description="time limit of one home -> pre-grasp plan, s")
-        collision_voxel_m: float = Field(0.01, gt=0.002, le=0.05, description=(
-            "size of the observed scene's columns (the depth back-projected, one per square of the table), m"))
+        collision_voxel_m: float = Field(0.005, gt=0.002, le=0.05, description=(
+            "size of the observed scene's columns (the depth back-projected, one per square of the table, "
+            "at its highest point), m"))
         collision_margin_m: float = Field(0.01, ge=0, le=0.05, description=(
             "clearance the arm keeps from the observed scene and the table, m"))
         hand_margin_m: float = Field(0.0, ge=0, le=0.05, description=(
-            "clearance the palm keeps from the neighbours (what is off the object's mask) on the descent "
-            "and lift, m"))
+            "clearance the hand keeps from the observed scene on the approach from home, and the palm from "
+            "the neighbours (what is off the object's mask) on the descent and lift, m (beyond the half "
+            "square a column reaches past what the camera saw)"))
         mask_margin_px: int = Field(4, ge=0, le=30, description=(
             "pixels around the object's mask left out of the neighbours (stereo depth smears at edges)"))
 

@@ -10,8 +10,9 @@ Per grasp pose: IK for the pre-grasp, the straight descent and the lift (:func:`
 the planned thumb side first); the descent is checked state by state (arm against the table
 and the scene, palm against the neighbours; the fingers are not checked there: they land beside
 the part, in gaps the camera does not resolve, which is the grasp planner's check), so is the
-lift (fingers closed); then OMPL's RRTConnect plans home -> pre-grasp in joint space (:mod:`.motion`), every
-link against the table and the whole scene. A pose whose every path collides comes back with
+lift (fingers closed); then home -> pre-grasp in joint space (:mod:`.motion`: the straight move when it is
+free, else OMPL's RRTConnect), every link against the table and the whole scene (the arm with
+``margin_m`` of clearance, the hand with ``hand_margin_m``). A pose whose every path collides comes back with
 the reason of the last check that failed.
 """
 from __future__ import annotations
@@ -29,7 +30,10 @@ from .jaco import Jaco
 from .motion import first_collision, plan_joint_path
 
 SCENE, NEIGHBOURS = "scene", "neighbours"
-APPROACH = {ARM: (TABLE, SCENE), HAND: (TABLE, SCENE), FINGERS: (TABLE, SCENE)}  # home -> pre-grasp
+SCENE_HAND = "scene_hand"  # the scene with the hand's own clearance (hand_margin_m)
+# home -> pre-grasp: the pre-grasp is often close above neighbours that touch the object, so the
+# hand keeps its own (smaller) clearance from the scene, the arm the larger one
+APPROACH = {ARM: (TABLE, SCENE), HAND: (TABLE, SCENE_HAND), FINGERS: (TABLE, SCENE_HAND)}
 # pre-grasp -> grasp and grasp -> lifted: the palm must keep off the neighbours; the fingers go down
 # beside the part into gaps a camera does not resolve (the grasp planner's check), and the table
 # is the grasp target's own concern (grasp_depth_m, table_clearance_m)
@@ -42,7 +46,7 @@ class MotionConfig:
     """How the arm's path is planned (the `jaco_sim` executor's parameters, documented there)."""
 
     plan_time_s: float = 1.0
-    voxel_m: float = 0.01
+    voxel_m: float = 0.005
     margin_m: float = 0.01
     hand_margin_m: float = 0.0
     mask_margin_px: int = 4
@@ -85,14 +89,15 @@ class ArmPlanner:
         self.cfg, self.handle = cfg, handle
         self.jaco = Jaco(new_scene(handle.timestep, render=False), robot_base(handle))
         depth, K, C = observation.depth, observation.intrinsics, observation.camera_to_world
-        clouds = {SCENE: scene_cloud(depth, K, C, voxel_m=cfg.voxel_m)}
+        scene = scene_cloud(depth, K, C, voxel_m=cfg.voxel_m)
+        clouds = {SCENE: scene, SCENE_HAND: scene}
         # without the object's mask the palm is not checked on the descent: nothing tells it from the rest
         if mask is not None:
-            clouds[NEIGHBOURS] = scene_cloud(depth, K, C, voxel_m=cfg.voxel_m / 2,
+            clouds[NEIGHBOURS] = scene_cloud(depth, K, C, voxel_m=cfg.voxel_m,
                                              exclude=_dilate(np.asarray(mask, dtype=bool), cfg.mask_margin_px))
-        self.table_z = clouds[SCENE].table_z
+        self.table_z = scene.table_z
         self.checker = CollisionChecker(self.jaco, clouds, margin_m=cfg.margin_m,
-                                        margins={NEIGHBOURS: cfg.hand_margin_m})
+                                        margins={SCENE_HAND: cfg.hand_margin_m, NEIGHBOURS: cfg.hand_margin_m})
         self.setup_s = time.perf_counter() - t0
         self.summary = {"observed_table_z": round(self.table_z, 4), "setup_s": round(self.setup_s, 3),
                         "boxes": dict(self.checker.n_boxes), "palm_checked_on_descent": mask is not None}

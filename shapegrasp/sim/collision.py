@@ -99,21 +99,22 @@ def support_height(points: np.ndarray, bin_m: float = 0.005) -> float:
 @dataclass
 class SceneCloud:
     """The observed scene: points above the table (world, m), the table height, and the
-    columns standing on it (per ``voxel_m`` square: x, y of its centre and the top height)."""
+    columns standing on it (per ``voxel_m`` square of the table, its highest point)."""
 
     points: np.ndarray
     table_z: float
     voxel_m: float
 
     def columns(self) -> np.ndarray:
-        """(N, 3) x, y of each occupied square's centre and the highest point observed in it."""
+        """(N, 3) the highest point observed in each occupied square (where it was seen, not the
+        square's centre: a column stands at most half a square beyond what the camera saw)."""
         if len(self.points) == 0:
             return np.zeros((0, 3))
         keys = np.floor(self.points[:, :2] / self.voxel_m).astype(np.int64)
-        uniq, inv = np.unique(keys, axis=0, return_inverse=True)
-        top = np.full(len(uniq), -np.inf)
-        np.maximum.at(top, inv.ravel(), self.points[:, 2])
-        return np.column_stack([(uniq + 0.5) * self.voxel_m, top])
+        _, inv = np.unique(keys, axis=0, return_inverse=True)
+        order = np.lexsort((-self.points[:, 2], inv.ravel()))  # by square, highest first
+        first = order[np.r_[True, np.diff(inv.ravel()[order]) != 0]]
+        return self.points[first]
 
 
 def scene_cloud(depth: np.ndarray, intrinsics: Any, camera_to_world: np.ndarray, *, voxel_m: float = 0.01,
@@ -123,7 +124,7 @@ def scene_cloud(depth: np.ndarray, intrinsics: Any, camera_to_world: np.ndarray,
     if len(allpts) == 0:
         raise ValueError("the depth image has no valid pixel: no scene to plan in")
     table = support_height(allpts)
-    pts = observed_cloud(depth, intrinsics, camera_to_world, voxel_m, exclude)
+    pts = observed_cloud(depth, intrinsics, camera_to_world, 0.0, exclude)
     return SceneCloud(pts[pts[:, 2] > table + table_band_m], table, voxel_m)
 
 

@@ -56,7 +56,7 @@ def _blocked_world(height: float = 0.22) -> SimulationHandle:
 def test_observed_scene_is_columns_on_the_observed_table():
     pts = np.array([[0.0, 0.0, 0.10], [0.001, 0.002, 0.05], [0.2, 0.0, 0.03]])
     cols = SceneCloud(pts, 0.0, 0.01).columns()
-    assert len(cols) == 2 and sorted(cols[:, 2].round(3).tolist()) == [0.03, 0.10]  # the highest point per square
+    assert len(cols) == 2 and sorted(map(tuple, cols.round(3).tolist())) == [(0.0, 0.0, 0.1), (0.2, 0.0, 0.03)]
     # a flat table 0.6 m below a camera looking straight down, and a 5 cm block on it
     from shapegrasp.sim.camera import intrinsics_for, look_at
 
@@ -88,7 +88,7 @@ def test_checker_sees_the_observed_tower_on_the_straight_move_and_the_planner_go
     direct, _ = plan(planner.jaco, T, cfg, np.random.default_rng(0), planner.table_z)
     home, pre = direct.approach
     hits = first_collision(planner.checker, [home, pre], APPROACH)
-    assert hits and hits[0].endswith("-> scene"), hits  # the straight move from home runs into the tower
+    assert hits and hits[0].split(" -> ")[1] in ("scene", "scene_hand"), hits  # the straight move runs into the tower
     res = plan_joint_path(planner.checker, home, pre, APPROACH, time_limit_s=5.0)
     assert res.path is not None, res.reason
     assert res.details["sampled"] and len(res.path) > 2
