@@ -5,8 +5,6 @@ is its camera ray cut by the support plane lifted to the nearest measured pixel'
 """
 from __future__ import annotations
 
-from typing import Any
-
 import numpy as np
 
 from ..artifacts import ObjectMask, ObjectPoints, Observation, ShapeGraph
@@ -15,10 +13,11 @@ from ..shapes.metric import SupportFrame, pixel_footprints
 from ..shapes.plane_rays import nearest_measured, ray_plane_points
 from ..shapes.raster import polygon_mask
 from .finger_contacts import Samples
+from .top_down_settings import TopDownSettings
 
 
 def object_samples(observation: Observation, object_points: ObjectPoints, frame: SupportFrame,
-                    mask: ObjectMask | None, graph: ShapeGraph, p: Any) -> Samples | None:
+                    mask: ObjectMask | None, graph: ShapeGraph, p: TopDownSettings) -> Samples | None:
     """The whole object's top surface as in-plane samples (its points, and with ``use_all_pixels``
     its pixels without depth at the nearest measured pixel's height), for the hand fit; None
     without a support plane (no heights to tell what the fingers come down on)."""
@@ -54,7 +53,7 @@ def object_samples(observation: Observation, object_points: ObjectPoints, frame:
 
 
 def neighbour_samples(observation: Observation, frame: SupportFrame, region: np.ndarray, coords: np.ndarray,
-                      p: Any, max_samples: int = 20000) -> tuple[np.ndarray, np.ndarray]:
+                      p: TopDownSettings, max_samples: int = 20000) -> tuple[np.ndarray, np.ndarray]:
     """In-plane coordinates (M, 2) and heights (M,) of what else stands on the table within reach of
     the hand around the object: pixels with valid depth outside the object's region (grown by
     ``p.neighbour_margin_px`` so the object's own edge pixels, where stereo depth smears, are not

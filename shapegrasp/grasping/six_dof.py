@@ -13,25 +13,59 @@ below; with a known robot base, within ``reach_m`` of it and not from its far si
 closing direction is to the camera ray (the far side of a part is unseen) and spare opening;
 a candidate that fails a check has its score multiplied by ``FAILED_FACTOR``. Order: passing
 candidates first, the top-down one first among them, then by score.
+
+Its settings, each with its default, are :class:`SixDofSettings` (the ``six_dof`` grasp planner
+plugin's ``Params``): the top-down grasp's (:class:`.top_down_settings.TopDownSettings`) and the
+sampling, checks and reach of the other candidates.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
-
 import numpy as np
+from pydantic import ConfigDict, Field
 
 from ..artifacts import GraspPose, ObjectMask, ObjectPoints, Observation, PartReasoning, ShapeGraph
 from ..errors import StageError
+from ..plugin import RobotSpec
 from ..shapes.metric import support_frame
 from ..shapes.primitives import image_angle
 from .approach_samples import Approach, Sampling, camera_side, normal_cone
 from .hand_volume import Check, HandGeometry, check_candidate
 from .scene_cloud import OBJECT, SceneCloud, observed_scene
 from .top_down import plan_top_down_grasp
+from .top_down_settings import TopDownSettings
 
 FAILED_FACTOR = 0.3
 WEIGHTS = {"pads_on_part": 0.4, "clearance": 0.2, "reach": 0.15, "view": 0.15, "spare_opening": 0.1}
+
+
+class SixDofSettings(TopDownSettings):
+    """The top-down grasp's settings (it is the first candidate) and the other candidates' sampling,
+    checks, ranking and reach."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    max_candidates: int = Field(6, ge=1, le=50, description=(
+        "ranked candidates kept per node (the grasp and its candidates)"))
+    n_seeds: int = Field(6, ge=0, le=50, description="seed points on the part whose surface normals give approaches")
+    cone_deg: float = Field(25.0, ge=0, le=80, description=(
+        "half-angle of the cone of approaches round a normal, degrees"))
+    cone_samples: int = Field(4, ge=0, le=16, description=(
+        "tilted approaches per seed on the cone (besides the normal)"))
+    closing_samples: int = Field(3, ge=1, le=12, description="closing directions tried about each approach")
+    side_min_height_cm: float = Field(7.0, ge=0, description=(
+        "a part at least this tall above the support plane also gets side approaches from the camera's side"))
+    voxel_cm: float = Field(0.4, ge=0, description="the observed scene cloud keeps one point per cube of this size")
+    grasp_depth_cm: float = Field(2.0, ge=0, description=(
+        "the pinch point lies this far past the planned surface point (the jaco_sim executor's grasp_depth_m)"))
+    pregrasp_cm: float = Field(10.0, ge=0, description=(
+        "the hand comes in along the approach from this far back (the executor's pregrasp_m)"))
+    avoid_score_fraction: float = Field(0.3, ge=0, le=1, description=(
+        "a node of another name scored at most this fraction of the best node's score is avoided: no pad on it"))
+    reach_m: float = Field(0.8, gt=0, description="farthest pinch point from the robot base, m")
+    robot_base_world_m: tuple[float, float, float] | None = Field(None, description=(
+        "the robot base in the world frame (null: the simulated arm's, else unknown)"))
+    seed: int = Field(0, description="seed of the sampling (the cone's orientation)")
 
 
 @dataclass(frozen=True)
@@ -43,6 +77,19 @@ class Reach:
     base: np.ndarray | None = None
     reach_m: float = 0.8
     max_up: float = 0.2
+
+
+def robot_reach(observation: Observation, p: SixDofSettings,
+                simulated_base_world: tuple[float, float, float] | None = None) -> Reach:
+    """The :class:`Reach` of the settings: the robot base ``p.robot_base_world_m`` (else
+    ``simulated_base_world``, where the simulated arm stands; both world frame) in the camera
+    frame (unknown without the observation's camera_to_world), ``p.reach_m`` from it."""
+    base_w = p.robot_base_world_m or simulated_base_world
+    base = None
+    if base_w is not None and observation.camera_to_world is not None:
+        t = np.asarray(observation.camera_to_world, dtype=np.float64)
+        base = t[:3, :3].T @ (np.asarray(base_w, dtype=np.float64) - t[:3, 3])
+    return Reach(base=base, reach_m=p.reach_m)
 
 
 @dataclass
@@ -99,8 +146,8 @@ def score_candidate(scene: SceneCloud, local: np.ndarray, ap: Approach, g: HandG
 
 
 def plan_six_dof_grasps(observation: Observation, graph: ShapeGraph, reasoning: PartReasoning,
-                        object_points: ObjectPoints, mask: ObjectMask | None, robot: Any, p: Any,
-                        reach: Reach) -> GraspPose:
+                        object_points: ObjectPoints, mask: ObjectMask | None, robot: RobotSpec,
+                        p: SixDofSettings, reach: Reach) -> GraspPose:
     """The best passing candidate on the best node that has one, with its ranked ``candidates``
     and the next nodes' as ``alternatives`` (see the module docstring)."""
     if not reasoning.ranking:
@@ -157,8 +204,8 @@ def plan_six_dof_grasps(observation: Observation, graph: ShapeGraph, reasoning: 
 
 
 def _node_candidates(node_id: str, observation: Observation, graph: ShapeGraph, reasoning: PartReasoning,
-                     object_points: ObjectPoints, mask: ObjectMask | None, robot: Any, p: Any, scene: SceneCloud,
-                     g: HandGeometry, s: Sampling, reach: Reach) -> list[Scored]:
+                     object_points: ObjectPoints, mask: ObjectMask | None, robot: RobotSpec, p: SixDofSettings,
+                     scene: SceneCloud, g: HandGeometry, s: Sampling, reach: Reach) -> list[Scored]:
     """Every candidate on one node, checked, scored and ordered."""
     idx = graph.node_ids.index(node_id)
     label = reasoning.labels.get(node_id) or graph.node(node_id).label
@@ -190,7 +237,8 @@ def _node_candidates(node_id: str, observation: Observation, graph: ShapeGraph, 
 
 
 def _top_down(node_id: str, observation: Observation, graph: ShapeGraph, reasoning: PartReasoning,
-              object_points: ObjectPoints, mask: ObjectMask | None, robot: Any, p: Any) -> GraspPose | None:
+              object_points: ObjectPoints, mask: ObjectMask | None, robot: RobotSpec,
+              p: SixDofSettings) -> GraspPose | None:
     """The `centroid_pca` grasp on this node alone (None when the node has too few points)."""
     only = PartReasoning(labels=reasoning.labels, scores=reasoning.scores, ranking=[node_id], backend=reasoning.backend)
     q = p.model_copy(update={"fallback_to_next": False, "max_alternatives": 0})
@@ -201,7 +249,7 @@ def _top_down(node_id: str, observation: Observation, graph: ShapeGraph, reasoni
 
 
 def _with_candidates(node_id: str, ranked: list[Scored], label: str | None, observation: Observation,
-                     g: HandGeometry, p: Any, notes: list[str]) -> GraspPose:
+                     g: HandGeometry, p: SixDofSettings, notes: list[str]) -> GraspPose:
     """The first candidate as a GraspPose, with the next ones (up to ``p.max_candidates``) in ``candidates``."""
     poses = [_pose(node_id, c, label, observation, g) for c in ranked[:max(1, p.max_candidates)]]
     head = poses[0]

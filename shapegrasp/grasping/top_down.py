@@ -13,14 +13,12 @@ part the pads' footprint stays inside it, near the object's centre of mass; ``wi
 then the held span plus the margin. When the node cannot be grasped (too wide, too few
 points, no room for the fingers) the next of the ranking is tried (``fallback_to_next``).
 
-The parameters ``p`` are the ``centroid_pca`` planner plugin's ``Params`` (see
-``plugins/planner/centroid_pca.py``, where each is documented with its default).
+Its settings, each with its default, are :class:`TopDownSettings` (the ``centroid_pca``
+grasp planner plugin's ``Params``; in :mod:`.top_down_settings`, which :mod:`.part_samples` reads too).
 """
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
-
 import numpy as np
 
 from ..artifacts import GraspPose, ObjectMask, ObjectPoints, Observation, PartReasoning, ShapeGraph, ShapeNode
@@ -32,6 +30,9 @@ from ..shapes.primitives import image_angle
 from ..shapes.raster import pixels_inside, polygon_mask
 from .hand_fit import Hand, Samples, fit_hand
 from .part_samples import object_samples, pixels_without_points
+from .top_down_settings import TopDownSettings
+
+__all__ = ["TopDownSettings", "plan_top_down_grasp"]
 
 
 @dataclass
@@ -59,7 +60,7 @@ class _Candidate:
 
 def plan_top_down_grasp(observation: Observation, graph: ShapeGraph, reasoning: PartReasoning,
                         object_points: ObjectPoints, mask: ObjectMask | None, robot: RobotSpec,
-                        p: Any) -> GraspPose:
+                        p: TopDownSettings) -> GraspPose:
     """The grasp on the best graspable node of ``reasoning.ranking`` (see the module docstring)."""
     if not reasoning.ranking:
         raise StageError("the reasoner ranked no nodes; nothing to grasp")
@@ -116,7 +117,7 @@ def plan_top_down_grasp(observation: Observation, graph: ShapeGraph, reasoning: 
 
 
 def _alternatives(rest: list[str], graph: ShapeGraph, reasoning: PartReasoning, observation: Observation,
-                  object_points: ObjectPoints, frame: SupportFrame, mask: ObjectMask | None, p: Any,
+                  object_points: ObjectPoints, frame: SupportFrame, mask: ObjectMask | None, p: TopDownSettings,
                   margin: float, max_w: float, hand: Hand | None, samples: Samples | None) -> list[GraspPose]:
     """Feasible grasps on the next nodes of the ranking, best first (at most ``p.max_alternatives``):
     what a closed-loop executor tries after a failed lift."""
@@ -134,7 +135,7 @@ def _alternatives(rest: list[str], graph: ShapeGraph, reasoning: PartReasoning, 
     return out
 
 
-def _hand(p: Any, robot: RobotSpec, max_w: float) -> Hand | None:
+def _hand(p: TopDownSettings, robot: RobotSpec, max_w: float) -> Hand | None:
     """The hand's footprint from the robot's finger geometry and the planner's landing rules
     (None: ``fit_hand`` is off)."""
     if not p.fit_hand:
@@ -158,7 +159,7 @@ def _same_part(graph: ShapeGraph, reasoning: PartReasoning, node_id: str, sample
 
 
 def _graspable(node: ShapeNode, observation: Observation, object_points: ObjectPoints, frame: SupportFrame,
-               mask: ObjectMask | None, p: Any, max_w: float, hand: Hand | None, samples: Samples | None,
+               mask: ObjectMask | None, p: TopDownSettings, max_w: float, hand: Hand | None, samples: Samples | None,
                own: np.ndarray | None = None) -> tuple[_Candidate | None, str | None]:
     """(the measured and hand-fitted grasp on a node, why it is not feasible or None); no
     candidate when the node has too few 3D points. ``own``: which samples are of the node's part
@@ -188,7 +189,7 @@ def _graspable(node: ShapeNode, observation: Observation, object_points: ObjectP
 
 
 def _candidate(node: ShapeNode, observation: Observation, object_points: ObjectPoints,
-               frame: SupportFrame, mask: ObjectMask | None, p: Any) -> _Candidate | None:
+               frame: SupportFrame, mask: ObjectMask | None, p: TopDownSettings) -> _Candidate | None:
     pts, pix = object_points.valid()
     if len(pts) == 0:
         return None
