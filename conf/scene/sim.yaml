@@ -1,5 +1,5 @@
 # SAPIEN simulation: one catalog object on a table, seen by an overhead RGB-D camera.
-# Parameters and their defaults: plugins/scene/sim.py (SimScene.Params).
+# Parameters and their defaults: CatalogSceneSettings in shapegrasp/sim/catalog_scene.py (SimScene.Params).
 defaults:
   - /schema/scene/sim@_here_
   - _self_

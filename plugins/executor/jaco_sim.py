@@ -2,14 +2,14 @@
 from __future__ import annotations
 
 import logging
-from typing import Any, ClassVar, Literal
+from typing import Any, ClassVar
 
 import numpy as np
-from pydantic import Field
 
 from shapegrasp.artifacts import ExecutionOutcome, GraspPose, ObjectMask, Observation
 from shapegrasp.errors import InputError
 from shapegrasp.registry import register
+from shapegrasp.sim.grasp_plan import GraspLiftSettings
 from shapegrasp.sim.handle import SimulationHandle
 from shapegrasp.stage_kinds import Executor
 
@@ -62,44 +62,8 @@ class JacoSim(Executor):
     input_hints: ClassVar[dict[str, str]] = {
         "simulation": "the simulated Jaco needs the simulated scene: add scene=sim"}
 
-    class Params(Executor.Params):
-        pregrasp_m: float = Field(0.10, gt=0, le=0.3, description="pre-grasp distance above the grasp, m")
-        lift_m: float = Field(0.10, gt=0, le=0.3, description="how high to lift, m")
-        grasp_depth_m: float = Field(0.02, ge=0, le=0.1,
-                                     description="go this far past the planned (surface) point along the approach, m")
-        table_clearance_m: float = Field(0.0015, ge=0, description="fingertips stay this far above the table, m")
-        approach_speed: float = Field(1.0, gt=0, le=1.0,
-                                      description="approach from home at this fraction of the joint velocity limits")
-        hold_s: float = Field(1.0, ge=0, description="hold time after the lift, s")
-        success_rise_m: float = Field(0.05, gt=0, description="rise that counts as a lift, m")
-        ik_random_seeds: int = Field(8, ge=0, le=100, description="random IK restarts besides the fixed seeds")
-        gif_frames: int = Field(8, ge=0, le=60, description="frames in lift.gif (0 = no GIF)")
-        attempt_infeasible: bool = Field(True, description="also try grasps the planner marked too wide")
-        keep_thumb_side: bool = Field(True, description=(
-            "put the thumb on the side the planned closing axis points to (the planner may need it there: "
-            "the two fingers' side has room between the pads, the thumb's does not); the hand is turned "
-            "half a turn only when that pose is out of reach. False: either side, whichever the arm "
-            "reaches with the least joint motion"))
-        retries: int = Field(0, ge=0, le=5, description=(
-            "after a failed lift, try the planner's next feasible grasps (GraspPose.alternatives, the next "
-            "nodes of the ranking) up to this many times; every attempt is recorded in 'attempts'"))
-        motion: Literal["planned", "direct"] = Field("planned", description=(
-            "planned: the arm's path is planned around the observed scene (OMPL RRTConnect home -> pre-grasp, "
-            "python-fcl checks against the depth back-projected, shapegrasp/sim/arm_plan.py), and a grasp "
-            "whose path cannot be planned gives way to the next candidate, then the next part; direct: "
-            "straight joint-space move from home, no collision model"))
-        plan_time_s: float = Field(1.0, gt=0, le=30, description="time limit of one home -> pre-grasp plan, s")
-        collision_voxel_m: float = Field(0.005, gt=0.002, le=0.05, description=(
-            "size of the observed scene's columns (the depth back-projected, one per square of the table, "
-            "at its highest point), m"))
-        collision_margin_m: float = Field(0.01, ge=0, le=0.05, description=(
-            "clearance the arm keeps from the observed scene and the table, m"))
-        hand_margin_m: float = Field(0.0, ge=0, le=0.05, description=(
-            "clearance the hand keeps from the observed scene on the approach from home, and the palm from "
-            "the neighbours (what is off the object's mask) on the descent and lift, m (beyond the half "
-            "square a column reaches past what the camera saw)"))
-        mask_margin_px: int = Field(4, ge=0, le=30, description=(
-            "pixels around the object's mask left out of the neighbours (stereo depth smears at edges)"))
+    Params = GraspLiftSettings  # each parameter and its default: the library's settings class
+    params: GraspLiftSettings
 
     def run(self, observation: Observation, grasp: GraspPose, simulation: SimulationHandle,
             mask: ObjectMask | None = None) -> ExecutionOutcome:

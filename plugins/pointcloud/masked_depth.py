@@ -4,7 +4,7 @@ from __future__ import annotations
 from pydantic import Field
 
 from shapegrasp.artifacts import ObjectMask, ObjectPoints, Observation, SupportPlane
-from shapegrasp.perception.object_points import fit_plane_outside_mask, object_points
+from shapegrasp.perception.object_points import ObjectPointsSettings, fit_plane_outside_mask, object_points
 from shapegrasp.perception.plane import PlaneFit
 from shapegrasp.registry import register
 from shapegrasp.stage_kinds import PointCloudBuilder
@@ -18,22 +18,17 @@ class MaskedDepthPointCloud(PointCloudBuilder):
     on the valid depth outside the mask. No valid point is not an error: confidence 0, and
     the 3D decomposer reports itself unavailable."""
 
-    class Params(PointCloudBuilder.Params):
-        confidence_threshold: float = Field(0.5, description="with a confidence map and no threshold from the "
-                                            "scene, depth below this is untrusted")
-        outlier_mad_k: float = Field(4.0, gt=0, description="outlier margin in robust sigmas (1.4826 x MAD) "
-                                     "beyond the object's depth range")
-        outlier_percentile: float = Field(2.0, ge=0, lt=50, description="the depth range is the [p, 100-p] "
-                                          "percentile range of the mask's depths")
-        outlier_min_margin_m: float = Field(0.02, ge=0, description="least outlier margin beyond that range, m")
-        below_plane_tol_m: float = Field(0.01, ge=0, description="points this far below the support plane are outliers")
-        flying_step_m: float = Field(0.01, ge=0, description="a pixel this far (m) from the median depth of its "
-                                     "mask neighbours is a flying pixel (outlier); 0 = off")
+    class Params(ObjectPointsSettings):
+        """The library's depth-trust settings and the support plane fit this plugin runs when the
+        segmenter fitted none."""
+
         plane_threshold_m: float = Field(0.008, gt=0, description="RANSAC inlier distance for the support plane, m "
                                          "(when no segmenter fitted it)")
         plane_exclude_px: int = Field(5, ge=0, description="pixels around the mask left out of the plane fit")
         min_plane_points: int = Field(200, ge=3, description="least valid pixels outside the mask to fit a plane")
         min_plane_fraction: float = Field(0.3, ge=0, le=1, description="least inlier share for a plane to count")
+
+    params: Params
 
     def run(self, observation: Observation, mask: ObjectMask,
             support_plane: SupportPlane | None = None) -> ObjectPoints:

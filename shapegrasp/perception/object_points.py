@@ -1,17 +1,36 @@
 """Masked depth -> the object's point cloud and its depth confidence.
 
-The parameters ``p`` are the ``masked_depth`` point cloud plugin's ``Params`` (see
-``plugins/pointcloud/masked_depth.py``, where each is documented with its default).
+Which depths are trusted, each setting with its default, is :class:`ObjectPointsSettings`
+(the base of the ``masked_depth`` point cloud plugin's ``Params``, which adds the support
+plane fit's settings).
 """
 from __future__ import annotations
 
-from typing import Any
-
 import cv2
 import numpy as np
+from pydantic import ConfigDict, Field
 
 from ..artifacts import CameraIntrinsics, ObjectPoints
+from ..plugin import Params
 from .plane import PlaneFit, fit_support_plane
+
+
+class ObjectPointsSettings(Params):
+    """Which of the mask's depth pixels become object points: the confidence threshold and the
+    outlier tests (depth range, support plane, flying pixels)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    confidence_threshold: float = Field(0.5, description="with a confidence map and no threshold from the "
+                                        "scene, depth below this is untrusted")
+    outlier_mad_k: float = Field(4.0, gt=0, description="outlier margin in robust sigmas (1.4826 x MAD) "
+                                 "beyond the object's depth range")
+    outlier_percentile: float = Field(2.0, ge=0, lt=50, description="the depth range is the [p, 100-p] "
+                                      "percentile range of the mask's depths")
+    outlier_min_margin_m: float = Field(0.02, ge=0, description="least outlier margin beyond that range, m")
+    below_plane_tol_m: float = Field(0.01, ge=0, description="points this far below the support plane are outliers")
+    flying_step_m: float = Field(0.01, ge=0, description="a pixel this far (m) from the median depth of its "
+                                 "mask neighbours is a flying pixel (outlier); 0 = off")
 
 
 def depth_outliers(z: np.ndarray, *, percentile: float, mad_k: float, min_margin_m: float) -> np.ndarray:
@@ -57,7 +76,7 @@ def flying_pixels(mask_depth: np.ndarray, step: float, min_support: int = 2) -> 
 
 
 def object_points(mask: np.ndarray, depth: np.ndarray, intrinsics: CameraIntrinsics, plane: PlaneFit | None,
-                  p: Any, *, confidence: np.ndarray | None = None,
+                  p: ObjectPointsSettings, *, confidence: np.ndarray | None = None,
                   confidence_threshold: float | None = None) -> ObjectPoints:
     """Deproject the mask's trustworthy depth pixels (``plane``: the support plane, or None).
 

@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 
 from .collision import ARM, FINGERS, HAND, TABLE, CollisionChecker, scene_cloud
-from .grasp_plan import EpisodeConfig, Plan, grasp_target, plan
+from .grasp_plan import EpisodeConfig, GraspLiftSettings, Plan, grasp_target, plan
 from .handle import SimulationHandle
 from .jaco import Jaco
 from .motion import first_collision, plan_joint_path
@@ -43,17 +43,19 @@ LIFT = {ARM: (SCENE,), HAND: (NEIGHBOURS,)}
 
 @dataclass
 class MotionConfig:
-    """How the arm's path is planned (the `jaco_sim` executor's parameters, documented there)."""
+    """How the arm's path is planned. The values the `jaco_sim` executor exposes have no default
+    here: they come from :class:`.grasp_plan.GraspLiftSettings` (:meth:`from_params`), where each
+    is documented with its default."""
 
-    plan_time_s: float = 1.0
-    voxel_m: float = 0.005
-    margin_m: float = 0.01
-    hand_margin_m: float = 0.0
-    mask_margin_px: int = 4
+    plan_time_s: float
+    voxel_m: float
+    margin_m: float
+    hand_margin_m: float
+    mask_margin_px: int
     check_step_rad: float = 0.02
 
     @classmethod
-    def from_params(cls, p: Any) -> "MotionConfig":
+    def from_params(cls, p: GraspLiftSettings) -> "MotionConfig":
         return cls(plan_time_s=p.plan_time_s, voxel_m=p.collision_voxel_m, margin_m=p.collision_margin_m,
                    hand_margin_m=p.hand_margin_m, mask_margin_px=p.mask_margin_px)
 

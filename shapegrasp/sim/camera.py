@@ -147,7 +147,8 @@ class StereoSensor:
     Matching works on windows and the sensor filters its disparity, so failures come in
     blobs of about ``blob_px`` pixels, not as single pixels. The numbers are a sensor
     model (the order seen on specular and transparent objects with passive stereo), not
-    tuned to the benchmark.
+    tuned to the benchmark. The scene's sensor, each value with its default, comes from its
+    settings (:meth:`shapegrasp.sim.catalog_scene.CatalogSceneSettings.stereo_sensor`).
     """
 
     dropout_glossy: float
@@ -156,13 +157,6 @@ class StereoSensor:
     glass_see_through: float
     baseline_m: float
     blob_px: float
-
-    @classmethod
-    def from_params(cls, p: Any) -> "StereoSensor":
-        """The sensor of a scene's parameters (the ``sim`` scene plugin's Params, where each
-        value and its default is documented)."""
-        return cls(dropout_glossy=p.dropout_glossy, dropout_metal=p.dropout_metal, dropout_glass=p.dropout_glass,
-                   glass_see_through=p.glass_see_through, baseline_m=p.stereo_baseline_m, blob_px=p.dropout_blob_px)
 
     def dropout(self, material: str) -> float:
         return {"glossy": self.dropout_glossy, "metal": self.dropout_metal,

@@ -8,10 +8,12 @@ Cartesian space, and a check that the approach from home keeps the arm off the t
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Callable
+from typing import Any, Callable, Literal
 
 import numpy as np
+from pydantic import ConfigDict, Field
 
+from ..plugin import Params
 from .jaco import HOME, SEEDS, Jaco, wrap_near
 from .jaco_urdf import DIST_LEN, FINGER_BASE_Z, FINGER_SPLAY, PINCH_Z, PROX_LEN
 
@@ -20,11 +22,58 @@ from .jaco_urdf import DIST_LEN, FINGER_BASE_Z, FINGER_SPLAY, PINCH_Z, PROX_LEN
 TIP_DIP_M = PROX_LEN * (1.0 - np.cos(FINGER_SPLAY))
 
 
+class GraspLiftSettings(Params):
+    """One simulated grasp-and-lift with the Jaco: the episode's distances and timing, which
+    grasps are tried (``attempt_infeasible``, ``retries``), and how the arm's path is planned
+    (``motion`` and the collision model, :mod:`.arm_plan`); the ``jaco_sim`` executor plugin's
+    ``Params``."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    pregrasp_m: float = Field(0.10, gt=0, le=0.3, description="pre-grasp distance above the grasp, m")
+    lift_m: float = Field(0.10, gt=0, le=0.3, description="how high to lift, m")
+    grasp_depth_m: float = Field(0.02, ge=0, le=0.1,
+                                 description="go this far past the planned (surface) point along the approach, m")
+    table_clearance_m: float = Field(0.0015, ge=0, description="fingertips stay this far above the table, m")
+    approach_speed: float = Field(1.0, gt=0, le=1.0,
+                                  description="approach from home at this fraction of the joint velocity limits")
+    hold_s: float = Field(1.0, ge=0, description="hold time after the lift, s")
+    success_rise_m: float = Field(0.05, gt=0, description="rise that counts as a lift, m")
+    ik_random_seeds: int = Field(8, ge=0, le=100, description="random IK restarts besides the fixed seeds")
+    gif_frames: int = Field(8, ge=0, le=60, description="frames in lift.gif (0 = no GIF)")
+    attempt_infeasible: bool = Field(True, description="also try grasps the planner marked too wide")
+    keep_thumb_side: bool = Field(True, description=(
+        "put the thumb on the side the planned closing axis points to (the planner may need it there: "
+        "the two fingers' side has room between the pads, the thumb's does not); the hand is turned "
+        "half a turn only when that pose is out of reach. False: either side, whichever the arm "
+        "reaches with the least joint motion"))
+    retries: int = Field(0, ge=0, le=5, description=(
+        "after a failed lift, try the planner's next feasible grasps (GraspPose.alternatives, the next "
+        "nodes of the ranking) up to this many times; every attempt is recorded in 'attempts'"))
+    motion: Literal["planned", "direct"] = Field("planned", description=(
+        "planned: the arm's path is planned around the observed scene (OMPL RRTConnect home -> pre-grasp, "
+        "python-fcl checks against the depth back-projected, shapegrasp/sim/arm_plan.py), and a grasp "
+        "whose path cannot be planned gives way to the next candidate, then the next part; direct: "
+        "straight joint-space move from home, no collision model"))
+    plan_time_s: float = Field(1.0, gt=0, le=30, description="time limit of one home -> pre-grasp plan, s")
+    collision_voxel_m: float = Field(0.005, gt=0.002, le=0.05, description=(
+        "size of the observed scene's columns (the depth back-projected, one per square of the table, "
+        "at its highest point), m"))
+    collision_margin_m: float = Field(0.01, ge=0, le=0.05, description=(
+        "clearance the arm keeps from the observed scene and the table, m"))
+    hand_margin_m: float = Field(0.0, ge=0, le=0.05, description=(
+        "clearance the hand keeps from the observed scene on the approach from home, and the palm from "
+        "the neighbours (what is off the object's mask) on the descent and lift, m (beyond the half "
+        "square a column reaches past what the camera saw)"))
+    mask_margin_px: int = Field(4, ge=0, le=30, description=(
+        "pixels around the object's mask left out of the neighbours (stereo depth smears at edges)"))
+
+
 @dataclass
 class EpisodeConfig:
     """Distances (m) and phase durations (s) of one episode. The values the `jaco_sim` executor
-    exposes have no default here: they come from its Params (:meth:`from_params`), where each is
-    documented with its default."""
+    exposes have no default here: they come from :class:`GraspLiftSettings` (:meth:`from_params`),
+    where each is documented with its default."""
 
     pregrasp_m: float
     lift_m: float
@@ -37,21 +86,21 @@ class EpisodeConfig:
     # the thumb comes down on the side the planned closing axis (x) points to; the hand is turned
     # half a turn (thumb on the other side) only when the planned pose cannot be reached
     keep_thumb_side: bool
+    frames: int  # GIF frames; 0 = none
     descend_s: float = 1.0
     close_s: float = 0.8
     lift_s: float = 1.0
     waypoints: int = 8
-    frames: int = 8  # GIF frames; 0 = none
     frame_size: tuple[int, int] = (200, 150)
     home: tuple[float, ...] = tuple(HOME)
 
     @classmethod
-    def from_params(cls, p: Any, **over: Any) -> "EpisodeConfig":
-        """The episode of the `jaco_sim` executor's parameters ``p``, with ``over`` replacing fields."""
+    def from_params(cls, p: GraspLiftSettings, **over: Any) -> "EpisodeConfig":
+        """The episode of the settings ``p`` (GIF frames: ``gif_frames``), with ``over`` replacing fields."""
         values = {k: getattr(p, k) for k in ("pregrasp_m", "lift_m", "grasp_depth_m", "table_clearance_m",
                                              "approach_speed", "hold_s", "success_rise_m", "ik_random_seeds",
                                              "keep_thumb_side")}
-        return cls(**{**values, "frames": getattr(p, "gif_frames", 8), **over})
+        return cls(**{**values, "frames": p.gif_frames, **over})
 
 
 @dataclass

@@ -76,12 +76,12 @@ def test_observed_scene_is_columns_on_the_observed_table():
 @pytest.mark.slow
 def test_checker_sees_the_observed_tower_on_the_straight_move_and_the_planner_goes_round():
     from shapegrasp.sim.arm_plan import APPROACH, ArmPlanner, MotionConfig
-    from shapegrasp.sim.grasp_plan import grasp_target, plan
+    from shapegrasp.sim.grasp_plan import GraspLiftSettings, grasp_target, plan
     from shapegrasp.sim.motion import first_collision, plan_joint_path
 
     handle = _blocked_world()
     obs, mask = _observe(handle)
-    planner = ArmPlanner(handle, obs, mask.mask, MotionConfig())
+    planner = ArmPlanner(handle, obs, mask.mask, MotionConfig.from_params(GraspLiftSettings()))
     assert planner.table_z == pytest.approx(handle.table_top_z, abs=2e-3)  # from the depth, not the simulator
     cfg = episode_config(frames=0)
     T, _ = grasp_target(top_down((0.0, 0.0, 0.04), (0.0, 1.0)), cfg, planner.table_z)

@@ -41,10 +41,8 @@ def episode_config(**over):
 def stereo_sensor(**over):
     """The `sim` scene's stereo sensor at its parameter defaults (its Params), ``over`` replaced."""
     from dataclasses import replace
-    from types import SimpleNamespace
 
     from shapegrasp.registry import registry
-    from shapegrasp.sim.camera import StereoSensor
 
-    fields = registry("scene").get("sim").Params.model_fields
-    return replace(StereoSensor.from_params(SimpleNamespace(**{k: f.default for k, f in fields.items()})), **over)
+    p = registry("scene").get("sim").Params(object="mug", task="pick up")  # the two without a default
+    return replace(p.stereo_sensor(), **over)
