@@ -201,17 +201,37 @@ def malformed_uploads(url: str, max_request_mb: float, max_pixels: int) -> list[
 
 
 def folder_mb(root: Path) -> float:
-    return sum(p.stat().st_size for p in root.rglob("*") if p.is_file()) / 2**20
+    """The size of the files under ``root``; files the service removes meanwhile count as gone."""
+    total = 0
+    for folder, _, names in os.walk(root):  # os.walk skips folders that vanish as it goes
+        for name in names:
+            try:
+                total += os.lstat(os.path.join(folder, name)).st_size
+            except FileNotFoundError:
+                pass
+    return total / 2**20
+
+
+def run_dir_count(root: Path) -> int:
+    """Published run dirs (``<day>/<run>``) under the output root, as the service lays them out."""
+    count = 0
+    for day in list(root.iterdir()) if root.is_dir() else []:
+        if day.is_dir() and not day.name.startswith("."):
+            try:
+                count += sum(1 for d in os.scandir(day) if d.is_dir())
+            except FileNotFoundError:  # a day folder emptied and removed by retention
+                pass
+    return count
 
 
 def retention_run(a: argparse.Namespace, env: dict[str, str]) -> int:
     """Sustained load with retention on: the output root's size and run count every 30 s."""
-    from shapegrasp.client import GraspClient
+    from shapegrasp.client import GraspClient, GraspError
     from shapegrasp.serve.process import ServiceProcess
 
     root = a.out / "retention_runs"
     rows: list[dict[str, Any]] = []
-    done = [0]
+    done, failed = [0], [0]
     with ServiceProcess(workers=a.workers, output_root=root, cwd=REPO, env=env, log_path=a.out / "retention.log",
                         args=["--keep-runs", str(a.keep_runs), "--log-level", "warning"]) as svc:
         stop = time.monotonic() + 60 * a.retention_minutes
@@ -219,7 +239,10 @@ def retention_run(a: argparse.Namespace, env: dict[str, str]) -> int:
         def client_loop() -> None:
             with GraspClient(svc.url, timeout=120) as c:
                 while time.monotonic() < stop:
-                    c.grasp(**sample_request())
+                    try:
+                        c.grasp(**sample_request())
+                    except GraspError:  # counted: retention must not cost requests
+                        failed[0] += 1
                     done[0] += 1
 
         threads = [threading.Thread(target=client_loop) for _ in range(2)]
@@ -228,8 +251,7 @@ def retention_run(a: argparse.Namespace, env: dict[str, str]) -> int:
         t0 = time.monotonic()
         while any(th.is_alive() for th in threads):
             time.sleep(min(30.0, max(0.1, stop - time.monotonic())))
-            runs = [d for day in root.iterdir() if day.is_dir() and not day.name.startswith(".") for d in day.iterdir()]
-            rows.append({"t_s": round(time.monotonic() - t0), "requests": done[0], "run_dirs": len(runs),
+            rows.append({"t_s": round(time.monotonic() - t0), "requests": done[0], "run_dirs": run_dir_count(root),
                          "mb": round(folder_mb(root), 2), "disk": svc.health()["disk"]})
         for th in threads:
             th.join()
@@ -238,11 +260,12 @@ def retention_run(a: argparse.Namespace, env: dict[str, str]) -> int:
              "|---|---|---|---|---|"]
     lines += [f"| {r['t_s']} s | {r['requests']} | {r['run_dirs']} | {r['mb']} | {r['disk']['runs_removed']} |"
               for r in rows]
+    lines += ["", f"{done[0]} requests, {failed[0]} failed"]
     text = "\n".join(lines)
     print(text)
     (a.out / "bench_service_retention.md").write_text(text + "\n")
     flat = all(r["run_dirs"] <= a.keep_runs for r in rows)
-    return 0 if flat and not svc.leftovers else 1
+    return 0 if flat and not failed[0] and not svc.leftovers else 1
 
 
 def tables(report: dict[str, Any]) -> str:
