@@ -82,6 +82,17 @@ class DepthPlaneSegmenter(Segmenter):
                                       "least this share of the thinner side's thickness (largest inscribed "
                                       "circle), and both stand about as high (tops within depth_step_m); "
                                       "objects touching at a corner or along an edge stay out")
+        max_part_concave_share: float = Field(1.0, gt=0, le=1, description="a region of another colour never "
+                                              "joins by continuing the surface across a seam where at least this "
+                                              "share of the facing pixel pairs meets at a concave crease: two "
+                                              "convex objects touching crease along all their contact, a part "
+                                              "growing out of its object (a drill's grip) along some of it (1: off, the default: "
+                                              "0.6 with min_continuous_share 0.2 separates two touching mugs "
+                                              "in a real frame but also cuts a rendered drill's grip off its body)")
+        min_continuous_share: float = Field(0.0, ge=0, le=1, description="a region of another colour joins by "
+                                            "continuing the surface only where at least this share of the pixel "
+                                            "pairs facing each other across the seam has no depth step (one in "
+                                            "front of another touches it along a few flying pixels only; 0: off, the default)")
         edge_band_px: int = Field(4, ge=1, description="regions this close across the edge band between them touch")
         flat_max_plane_share: float = Field(0.5, gt=0, le=1, description="an in-point on the plane (a flat "
                                             "object: a blade, a sheet) takes its colour region, unless that "
@@ -94,9 +105,22 @@ class DepthPlaneSegmenter(Segmenter):
                                         "coloured like the object")
         fringe_min_height_m: float = Field(0.004, ge=0, description="the edge growth takes no pixel with depth "
                                            "closer than this to the support plane (the table around the object)")
+        bleed_contact: float = Field(0.3, gt=0, le=1, description="a region of another colour whose edge lies "
+                                     "along the background (table, floor) for at least this share and matches "
+                                     "it in colour there is background under bled depth, never joined")
+        bleed_width_px: int = Field(12, ge=0, description="regions at most this thick can be background under "
+                                    "bled depth (a stereo camera's fattening of foreground edges)")
+        edge_refine_px: int = Field(0, ge=0, description="the outline is redrawn on colour (GrabCut) within this "
+                                    "many px of the depth mask's edge: a stereo camera's depth bleeds past "
+                                    "foreground edges and has none on dark rims (0: off, the default: on the "
+                                    "real frames 8 px raises mean IoU 0.662 -> 0.682 but also the masks leaking "
+                                    "> 5 % onto neighbours 5 -> 7 of 33 and costs the knife 0.96 -> 0.83)")
         min_valid_depth_fraction: float = Field(0.05, ge=0, le=1, description="below this share of valid depth "
                                                 "pixels, segment on colour only")
         min_area_px: int = Field(50, ge=1, description="a smaller mask is an error")
+        min_object_area_cm2: float = Field(3.0, ge=0, description="a mask smaller than this on the object's "
+                                           "surface (px x (z/fx) x (z/fy) at its median depth) carries a "
+                                           "warning: a speck or an edge, not an object a gripper could take")
         max_area_fraction: float = Field(0.6, gt=0, le=1, description="a mask covering more of the image is an "
                                          "error (leaked into the background)")
 

@@ -8,6 +8,7 @@ The parameters ``s`` are the ``depth_plane`` segmenter plugin's ``Params`` (see
 """
 from __future__ import annotations
 
+import logging
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -16,6 +17,8 @@ import numpy as np
 
 from ..artifacts import CameraIntrinsics
 from ..errors import InputError
+from .click_checks import plane_under_click, small_mask_warning
+from .edge_refine import grabcut_outline
 from .flat_seed import flat_region
 from .plane import PlaneFit, fit_planes, height_map, support_plane_under
 from .regions import (
@@ -226,6 +229,10 @@ def segment_by_depth_plane(rgb: np.ndarray, depth: np.ndarray, intrinsics: Camer
             return ""
         if not valid[v, u]:
             return "has no valid depth around it"
+        other = plane_under_click(planes, plane, depth, intrinsics, u, v, s.plane_threshold_m)
+        if other is not None:
+            return (f"is on a plane in view that is not the support plane (plane {other} of {len(planes)}: "
+                    f"the floor, a carpet or another surface), not on an object")
         return "is not on an object above the support plane"
 
     seeds, problems = _seed_labels(labels, in_points, s.seed_radius_px, what_is_there)
@@ -237,7 +244,8 @@ def segment_by_depth_plane(rgb: np.ndarray, depth: np.ndarray, intrinsics: Camer
         notes.append(f"an in-point is on a flat object lying on the plane (within min_height_m): took its "
                      f"colour region there ({flat_px} px)")
     surface = Surface(depth, height, intrinsics, plane.coefficients[:3]) if plane is not None else None
-    growth = grow_object(labels, seeds, lab, depth, surface, s, s.colour_l_weight, convexity=conv)
+    growth = grow_object(labels, seeds, lab, depth, surface, s, s.colour_l_weight, convexity=conv,
+                         background=valid & ~candidate if plane is not None else None)
     kept = growth.kept
     mask = np.isin(labels, sorted(kept))
     if growth.joined:
@@ -246,6 +254,10 @@ def segment_by_depth_plane(rgb: np.ndarray, depth: np.ndarray, intrinsics: Camer
     if growth.smooth_px:
         notes.append(f"joined {len(growth.smooth_px)} region(s) of another colour ({sum(growth.smooth_px)} px) that "
                      f"continue the object's surface: no depth step and no concave crease at the seam")
+    if growth.bled_px:
+        notes.append(f"left out {len(growth.bled_px)} region(s) of another colour ({sum(growth.bled_px)} px) that "
+                     f"continue the table or floor next to them in colour: depth bled onto them past the "
+                     f"object's edge")
     if growth.touching_px:
         notes.append(f"cut off {len(growth.touching_px)} adjacent region(s) "
                      f"({sum(growth.touching_px)} px: a depth edge, a concave crease or a narrow contact) as "
@@ -260,6 +272,13 @@ def segment_by_depth_plane(rgb: np.ndarray, depth: np.ndarray, intrinsics: Camer
     if grown or filled:
         notes.append(f"added {grown} px along the edges or without depth (coloured like the object) "
                      f"and {filled} px of small holes")
+    if s.edge_refine_px:
+        ref = grabcut_outline(rgb, mask, in_points, background=on_plane, keep_out=big_other & ~mask,
+                              band_px=s.edge_refine_px)
+        mask = ref.mask
+        notes.append(f"outline redrawn on colour within {s.edge_refine_px} px (GrabCut): took off {ref.removed_px} px "
+                     f"coloured like the surroundings (depth bleeding past the edge), added {ref.added_px} px "
+                     f"coloured like the object")
     mask, blob_notes = keep_blobs_with_points(mask, in_points, s.seed_radius_px, what="object region")
     notes += blob_notes
     _, _, stats, _ = cv2.connectedComponentsWithStats((big_other & ~mask).astype(np.uint8))
@@ -268,4 +287,7 @@ def segment_by_depth_plane(rgb: np.ndarray, depth: np.ndarray, intrinsics: Camer
         notes.append(f"{n_other} other region(s) stand above the plane and were left out (other objects, "
                      f"or parts of the target beyond a depth edge: put an in-point on each part)")
     _check_area(mask, s, "depth_plane segmentation")
+    if (warning := small_mask_warning(mask, depth, intrinsics, s.min_object_area_cm2)) is not None:
+        logging.getLogger(__name__).warning(warning)
+        notes.insert(0, warning)
     return SegmentResult(mask=mask, method="depth_plane", notes=notes, plane=plane)

@@ -24,6 +24,7 @@ class Seam:
     pixels: np.ndarray  # flat indices of both sides' boundary pixels facing the other with a step < depth_step
     concave_share: float = 0.0  # share of the facing pixel pairs across it on a concave crease
     convexity: float = 0.0  # median local convexity across it (surface.convexity): < 0 concave
+    continuous_share: float = 1.0  # share of the facing pixel pairs across it without a depth step
 
 
 @dataclass
@@ -95,6 +96,7 @@ def segment_seams(labels: np.ndarray, depth: np.ndarray | None, *, gap: int, dep
     key_s, st_s = key[order], st[order]
     uniq, start, count = np.unique(key_s, return_index=True, return_counts=True)
     median = st_s[start + (count - 1) // 2]
+    cont_share = np.add.reduceat((st_s < depth_step).astype(np.float64), start) / count
     # the depth-continuous boundary pixels of each unordered pair, each pixel once
     cont = st < depth_step
     pix = np.unique(key[cont] * (h * w) + p[cont])
@@ -107,9 +109,10 @@ def segment_seams(labels: np.ndarray, depth: np.ndarray | None, *, gap: int, dep
         order2 = np.lexsort((cv, key_s))
         conv = cv[order2][start + (count - 1) // 2]
     seams: dict[tuple[int, int], Seam] = {}
-    for kk, m, i0, i1, sh, cx in zip(uniq.tolist(), median.tolist(), *bounds, share.tolist(), conv.tolist()):
+    for kk, m, i0, i1, sh, cx, cs in zip(uniq.tolist(), median.tolist(), *bounds, share.tolist(), conv.tolist(),
+                                         cont_share.tolist()):
         seams[divmod(kk, n)] = Seam(step_m=float(m), pixels=pix[i0:i1] % (h * w), concave_share=sh,
-                                    convexity=float(cx))
+                                    convexity=float(cx), continuous_share=float(cs))
     return seams
 
 
@@ -159,6 +162,7 @@ class Growth:
     touching_px: list[int] = field(default_factory=list)  # sizes of the adjacent regions left out
     joined: list[Joined] = field(default_factory=list)  # the regions of another colour joined by depth
     smooth_px: list[int] = field(default_factory=list)  # sizes of the regions of another colour joined smoothly
+    bled_px: list[int] = field(default_factory=list)  # sizes of the regions left out as background under bled depth
 
 
 @dataclass(frozen=True)
@@ -180,7 +184,8 @@ class Joined:
 
 
 def grow_object(labels: np.ndarray, seeds: set[int], lab: np.ndarray, depth: np.ndarray | None,
-                surface: Surface | None, s: Any, l_weight: float, convexity: np.ndarray | None = None) -> Growth:
+                surface: Surface | None, s: Any, l_weight: float, convexity: np.ndarray | None = None,
+                background: np.ndarray | None = None) -> Growth:
     """Grow the in-points' segments (all kept) over their neighbours (``depth``: camera depth
     or None for colour only; ``surface``: the geometry, None without a support plane).
 
@@ -242,6 +247,31 @@ def grow_object(labels: np.ndarray, seeds: set[int], lab: np.ndarray, depth: np.
         box = (cols.start + int(us[0]), rows.start + int(vs[0]), cols.start + int(us[-1]), rows.start + int(vs[-1]))
         return Joined(nb, int(counts[nb]), box, seam, thinner, top_step)
 
+    boxes = find_objects(labels + 1)
+
+    def bleeds(nb: int) -> bool:
+        """The region is a band along the background (``background``: pixels on or below the
+        support plane) at most ``bleed_width_px`` thick, and continues it in colour: a stereo
+        camera's foreground depth bled onto the table or floor past the object's edge."""
+        if background is None:
+            return False
+        rows, cols = boxes[nb]
+        box = (slice(max(rows.start - 3, 0), rows.stop + 3), slice(max(cols.start - 3, 0), cols.stop + 3))
+        reg = labels[box] == nb
+        if 2.0 * cv2.distanceTransform(np.pad(reg.astype(np.uint8), 1), cv2.DIST_L2, 3).max() > s.bleed_width_px:
+            return False
+        bg = background[box]
+        edge = reg & ~(cv2.erode(reg.astype(np.uint8), np.ones((3, 3), np.uint8)) > 0)
+        sub = lab[box]
+        agree, contact = 0, 0
+        for dv, du in ((0, 2), (0, -2), (2, 0), (-2, 0)):  # the pixel 2 px out, across the edge
+            out = np.roll(np.roll(bg, -dv, axis=0), -du, axis=1) & edge
+            if out.any():
+                other = np.roll(np.roll(sub, -dv, axis=0), -du, axis=1)
+                contact += int(out.sum())
+                agree += int((colour_distance(sub[out], other[out], l_weight) < s.colour_tol).sum())
+        return contact >= s.bleed_contact * edge.sum() and agree >= 0.7 * contact
+
     while frontier:
         cur = frontier.pop()
         for nb, seam in neighbours.get(cur, []):
@@ -253,11 +283,17 @@ def grow_object(labels: np.ndarray, seeds: set[int], lab: np.ndarray, depth: np.
             smooth = seam.step_m < s.depth_step_m and not concave
             if close and (tiny or smooth):
                 root[nb] = root[cur]
+            elif not tiny and bleeds(nb):
+                out.bled_px.append(int(counts[nb]))
+                rejected.add(nb)
+                continue
             elif crease is not None and smooth and not tiny and s.join_other_colours and \
                     seam.convexity >= -s.other_colour_concavity:
                 root[nb] = nb  # another colour on the same smooth surface (a label, a lid's rim)
                 out.smooth_px.append(int(counts[nb]))
-            elif not tiny and by_depth and (joined := continues_surface(nb)) is not None:
+            elif not tiny and by_depth and not (crease is not None and seam.concave_share >= s.max_part_concave_share) \
+                    and seam.continuous_share >= s.min_continuous_share and \
+                    (joined := continues_surface(nb)) is not None:
                 root[nb] = nb
                 out.joined.append(joined)
             else:

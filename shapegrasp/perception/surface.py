@@ -2,7 +2,7 @@
 concave creases (where two convex surfaces meet: objects touching, an object on another), and
 readings seen at a grazing angle (flying pixels between a foreground edge and what is behind).
 
-Normals: PCA over a small pixel window of the organized point cloud (box-filtered moments).
+Normals: tangents of the box-smoothed organized point cloud (integral-image normals).
 """
 from __future__ import annotations
 
@@ -20,32 +20,33 @@ def point_map(depth: np.ndarray, intrinsics: CameraIntrinsics) -> np.ndarray:
 
 def surface_normals(depth: np.ndarray, intrinsics: CameraIntrinsics, *, span_px: int = 4,
                     where: np.ndarray | None = None) -> np.ndarray:
-    """(H, W, 3) unit normals facing the camera, NaN where the depth is invalid: the least-
-    variance direction (PCA, as open3d's estimate_normals) of the points in the
-    ``(2 span_px + 1)``-pixel square around each pixel, from box-filtered moments (OpenCV), so
-    a depth camera's per-pixel noise and mm quantisation average out. Only at ``where`` (and
-    the pixels ``2 span_px`` around it) when given."""
+    """(H, W, 3) unit normals facing the camera, NaN where unknown: the cross product of the
+    organized point cloud's tangents along rows and columns, each the difference of the
+    points ``span_px`` either side after box-smoothing over ``span_px`` (PCL's integral-image
+    normal estimation, AVERAGE_3D_GRADIENT), so a depth camera's per-pixel noise and mm
+    quantisation average out; a few OpenCV box filters, no per-pixel eigen-solve. Only at
+    ``where`` (and the pixels ``2 span_px`` around it) when given."""
     import cv2
 
     valid = np.isfinite(depth)
-    pts = np.where(valid[..., None], point_map(depth, intrinsics), 0.0).astype(np.float64)
+    pts = np.where(valid[..., None], point_map(depth, intrinsics), 0.0).astype(np.float32)
     size = (2 * span_px + 1,) * 2
-
-    def box(a: np.ndarray) -> np.ndarray:
-        return cv2.boxFilter(a, -1, size, normalize=False, borderType=cv2.BORDER_CONSTANT)
-
-    count = box(valid.astype(np.float64))
+    count = cv2.boxFilter(valid.astype(np.float32), -1, size, normalize=False, borderType=cv2.BORDER_CONSTANT)
     with np.errstate(invalid="ignore", divide="ignore"):
-        mean = np.stack([box(pts[..., i]) for i in range(3)], axis=2) / count[..., None]
-        cov = np.empty(depth.shape + (3, 3))
-        for i in range(3):
-            for j in range(i, 3):
-                cov[..., i, j] = cov[..., j, i] = box(pts[..., i] * pts[..., j]) / count - mean[..., i] * mean[..., j]
-    ok = valid & (count >= 6)
+        mean = cv2.boxFilter(pts, -1, size, normalize=False, borderType=cv2.BORDER_CONSTANT) / count[..., None]
+    mean[count < 0.5 * size[0] * size[1]] = np.nan
+    k = span_px
+    du = np.full_like(mean, np.nan)
+    dv = np.full_like(mean, np.nan)
+    du[:, k:-k] = mean[:, 2 * k:] - mean[:, :-2 * k]
+    dv[k:-k] = mean[2 * k:] - mean[:-2 * k]
+    n = np.cross(du, dv)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        n /= np.linalg.norm(n, axis=2, keepdims=True)
+    ok = valid & np.isfinite(n).all(axis=2)
     if where is not None:
         ok &= cv2.dilate(where.astype(np.uint8), np.ones((4 * span_px + 1,) * 2, np.uint8)) > 0
-    n = np.full(depth.shape + (3,), np.nan, np.float32)
-    n[ok] = np.linalg.eigh(cov[ok])[1][:, :, 0]
+    n[~ok] = np.nan
     flip = np.einsum("ijk,ijk->ij", np.nan_to_num(n), pts) > 0  # face the camera (at the origin)
     n[flip] *= -1
     return n
