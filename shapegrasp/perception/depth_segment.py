@@ -3,14 +3,13 @@ hold the in-points and the regions that continue them (same colour, or another c
 joined without a depth edge: :func:`shapegrasp.perception.seams.grow_object`), refine the
 edges on colour (SPEC step 2's offline default).
 
-The parameters ``s`` are the ``depth_plane`` segmenter plugin's ``Params`` (see
-``plugins/segmenter/depth_plane.py``, where each is documented with its default).
+The settings ``s``, each with its default, are :class:`.depth_plane_settings.DepthPlaneSettings`
+(the ``depth_plane`` segmenter plugin's ``Params``).
 """
 from __future__ import annotations
 
 import logging
 from dataclasses import dataclass, field
-from typing import Any
 
 import cv2
 import numpy as np
@@ -18,6 +17,7 @@ import numpy as np
 from ..artifacts import CameraIntrinsics
 from ..errors import InputError
 from .click_checks import plane_under_click, small_mask_warning
+from .depth_plane_settings import DepthPlaneSettings
 from .edge_refine import grabcut_outline
 from .flat_seed import flat_region
 from .plane import PlaneFit, fit_planes, height_map, support_plane_under
@@ -63,7 +63,7 @@ def _seed_labels(labels, in_points, radius, what_is_there) -> tuple[set[int], li
 
 
 def _grow_fringe(mask: np.ndarray, allowed: np.ndarray, lab: np.ndarray, object_colours: np.ndarray,
-                 competitors: np.ndarray, s: Any) -> tuple[np.ndarray, int]:
+                 competitors: np.ndarray, s: DepthPlaneSettings) -> tuple[np.ndarray, int]:
     """Extend the mask over neighbouring ``allowed`` pixels (no depth, flying pixels, blurred
     edges) whose colour is nearer the object's colours than the background's and the other
     objects' (``competitors``, (k, 3)). Works in the mask's box grown by the iterations."""
@@ -107,14 +107,14 @@ def fill_depth_gaps(depth: np.ndarray, iterations: int = 2, min_neighbours: int 
     return out
 
 
-def _check_area(mask: np.ndarray, s: Any, how: str) -> None:
+def _check_area(mask: np.ndarray, s: DepthPlaneSettings, how: str) -> None:
     check_mask_area(mask, min_area_px=s.min_area_px, max_area_fraction=s.max_area_fraction,
                     what=f"the object mask from {how}",
                     hint="move the in-points onto the object or lower segmenter.min_area_px")
 
 
 def _refine(mask: np.ndarray, labels: np.ndarray, kept: set[int], lab: np.ndarray, allowed: np.ndarray,
-            extra_competitors: list[np.ndarray], s: Any) -> tuple[np.ndarray, np.ndarray, int]:
+            extra_competitors: list[np.ndarray], s: DepthPlaneSettings) -> tuple[np.ndarray, np.ndarray, int]:
     """Grow the kept segments over edge bands and pixels without depth, coloured like them and
     unlike the other regions. Returns (mask, other big regions, pixels added)."""
     sizes = core_sizes(labels)  # thin fringes (blurred edges, flying pixels) have no core
@@ -128,7 +128,7 @@ def _refine(mask: np.ndarray, labels: np.ndarray, kept: set[int], lab: np.ndarra
     return grown_mask, big_other, grown
 
 
-def _surface_barrier(depth: np.ndarray, intrinsics: CameraIntrinsics, candidate: np.ndarray, s: Any
+def _surface_barrier(depth: np.ndarray, intrinsics: CameraIntrinsics, candidate: np.ndarray, s: DepthPlaneSettings
                      ) -> tuple[np.ndarray, np.ndarray | None, str]:
     """The local convexity map (:func:`shapegrasp.perception.surface.convexity`; None without
     surface cues), the pixels no region may cross besides depth steps (concave creases when
@@ -154,7 +154,7 @@ def _surface_barrier(depth: np.ndarray, intrinsics: CameraIntrinsics, candidate:
     return barrier, conv, cues
 
 
-def segment_by_colour(rgb: np.ndarray, in_points: list[tuple[int, int]], s: Any) -> SegmentResult:
+def segment_by_colour(rgb: np.ndarray, in_points: list[tuple[int, int]], s: DepthPlaneSettings) -> SegmentResult:
     """Colour-only region from the in-points (used when there is no valid depth)."""
     lab = lab_image(rgb)
     everything = np.ones(rgb.shape[:2], bool)
@@ -175,7 +175,7 @@ def segment_by_colour(rgb: np.ndarray, in_points: list[tuple[int, int]], s: Any)
 
 
 def segment_by_depth_plane(rgb: np.ndarray, depth: np.ndarray, intrinsics: CameraIntrinsics,
-                           in_points: list[tuple[int, int]], s: Any, *, seed: int = 0) -> SegmentResult:
+                           in_points: list[tuple[int, int]], s: DepthPlaneSettings, *, seed: int = 0) -> SegmentResult:
     """Support-plane removal + the colour/depth-coherent region holding the in-points."""
     valid = np.isfinite(depth)
     if valid.mean() < s.min_valid_depth_fraction:

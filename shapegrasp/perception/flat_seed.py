@@ -1,18 +1,17 @@
 """An in-point on a flat object lying on the table (a knife's blade, a sheet): it is within
 ``min_height_m`` of the support plane, so depth cannot tell it from the table, but its colour
-can. The parameters ``s`` are the ``depth_plane`` segmenter plugin's ``Params``."""
+can. The settings ``s`` are :class:`.depth_plane_settings.DepthPlaneSettings`."""
 from __future__ import annotations
-
-from typing import Any
 
 import cv2
 import numpy as np
 
+from .depth_plane_settings import DepthPlaneSettings
 from .regions import colour_distance
 
 
 def flat_region(u: int, v: int, lab: np.ndarray, valid: np.ndarray, height: np.ndarray, on_plane: np.ndarray,
-                depth_edge: np.ndarray, s: Any) -> tuple[np.ndarray | None, str]:
+                depth_edge: np.ndarray, s: DepthPlaneSettings) -> tuple[np.ndarray | None, str]:
     """The region of the in-point's colour around (u, v): 4-connected pixels with valid depth,
     not below the plane, off depth edges, whose colour is within ``colour_tol`` of the median
     colour around the in-point. Returns (region, "") or (None, why it is the support surface)

@@ -1,18 +1,18 @@
 """Which regions next to the in-points' regions belong to the object: growth over the graph of
 colour/depth-coherent segments (see :func:`grow_object` for the rule).
 
-The parameters ``s`` are the ``depth_plane`` segmenter plugin's ``Params``.
+The settings ``s`` are :class:`.depth_plane_settings.DepthPlaneSettings`.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
 
 import cv2
 import numpy as np
 from scipy.ndimage import find_objects
 
 from ..artifacts import CameraIntrinsics
+from .depth_plane_settings import DepthPlaneSettings
 from .regions import colour_distance, core_sizes, segment_means
 
 
@@ -184,7 +184,7 @@ class Joined:
 
 
 def grow_object(labels: np.ndarray, seeds: set[int], lab: np.ndarray, depth: np.ndarray | None,
-                surface: Surface | None, s: Any, l_weight: float, convexity: np.ndarray | None = None,
+                surface: Surface | None, s: DepthPlaneSettings, l_weight: float, convexity: np.ndarray | None = None,
                 background: np.ndarray | None = None) -> Growth:
     """Grow the in-points' segments (all kept) over their neighbours (``depth``: camera depth
     or None for colour only; ``surface``: the geometry, None without a support plane).
