@@ -1,12 +1,28 @@
 """One CoACD call: mesh + threshold -> the convex parts' vertices, with clear errors."""
 from __future__ import annotations
 
+import ctypes
+import ctypes.util
 from typing import Any
 
-import coacd
 import numpy as np
 
 from ..errors import StageError
+
+
+def _load_cxx_runtime_first() -> None:
+    """Load the system's C++ runtime before CoACD's library. ``lib_coacd.so`` carries a static
+    copy of libstdc++ whose facet ids are process-wide unique symbols: loaded first, they become
+    every later library's, and C++ code loaded after it then fails to read numbers from text
+    (SAPIEN's URDF parser: "Unable to parse component [0.0] to a double"). With libstdc++ loaded
+    first, its symbols are the ones that count (tests/sim/test_import_order.py)."""
+    name = ctypes.util.find_library("stdc++")
+    if name is not None:
+        ctypes.CDLL(name, mode=ctypes.RTLD_GLOBAL)
+
+
+_load_cxx_runtime_first()
+import coacd  # noqa: E402  (after the C++ runtime, see above)
 
 # Number of CoACD runs made in this process (lets tests and benchmarks see cache hits).
 calls = 0
