@@ -1,4 +1,4 @@
-"""Pictures every run gets, whatever plugins it used: the mask and the overlay."""
+"""Pictures every run gets, whatever plugins it used: the mask, the overlay and the 3D view."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -8,7 +8,8 @@ import numpy as np
 
 
 def write_run_pictures(run_dir: Path, artifacts: dict[str, Any]) -> list[str]:
-    """Write mask.png and overlay.png from the run's artifacts; return the files written."""
+    """Write mask.png, overlay.png and the 3D view (scene3d.glb, scene3d.png: a run with object
+    points, a graph and a grasp) from the run's artifacts; return the files written."""
     import cv2
 
     written: list[str] = []
@@ -31,4 +32,7 @@ def write_run_pictures(run_dir: Path, artifacts: dict[str, Any]) -> list[str]:
         img = draw_overlay(obs, graph, artifacts.get("reasoning"), artifacts.get("grasp"))
         cv2.imwrite(str(run_dir / "overlay.png"), cv2.cvtColor(img, cv2.COLOR_RGB2BGR))
         written.append("overlay.png")
+    from .scene3d import write_scene3d
+
+    written += write_scene3d(run_dir, artifacts)
     return written
