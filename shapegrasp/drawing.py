@@ -2,8 +2,11 @@
 
 ``draw_shapes`` is the graph builder's ``shapes.png``; ``draw_overlay`` is the run's
 ``overlay.png``: parts filled and outlined with their primitives, ids and labels, the
-selected part in a distinct colour, and the grasp (centre, and a bar across the part as
-wide as the opening, with finger ticks at its ends). Fonts and lines scale with the image.
+selected part in a distinct colour, the grasp (centre, and a bar across the part as wide as
+the opening, with finger ticks at its ends and the opening in cm), the approach (an arrow from
+behind the grasp to its centre; a circled cross when it runs along the view ray), the finger
+contacts with the parts they lie on outlined dashed, and the in-points. Fonts and lines scale
+with the image; titles and legends: :mod:`shapegrasp.picture_titles`.
 """
 from __future__ import annotations
 
@@ -11,6 +14,9 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Sequence
 
 import numpy as np
+
+from .picture_grasp import approach_arrow, contact_node_ids, contact_pixels, grasp_bar
+from .picture_titles import CONTACT_COLOR, mark_in_points
 
 if TYPE_CHECKING:  # pragma: no cover
     from shapegrasp.artifacts import GraspPose, Observation, PartReasoning, ShapeGraph, ShapeNode
@@ -114,6 +120,14 @@ class _Labels:
                     self.scale, color, self.th, cv2.LINE_AA)
 
 
+def keep_off(labels: _Labels, pixels: Sequence[Sequence[float]], k: int, th: int) -> None:
+    """No label placed later covers these pixels of the frame (drawn on a k-times canvas)."""
+    for u, v in pixels:
+        x, y = _to_canvas((u, v), k)
+        r = 3 * max(3, th)
+        labels.boxes.append((int(x - r), int(y - r), int(x + r), int(y + r)))
+
+
 def _fill(img: np.ndarray, polygon: Sequence[Sequence[float]], color: tuple[int, int, int], alpha: float) -> None:
     import cv2
 
@@ -123,8 +137,10 @@ def _fill(img: np.ndarray, polygon: Sequence[Sequence[float]], color: tuple[int,
     cv2.addWeighted(layer, alpha, img, 1.0 - alpha, 0.0, dst=img)
 
 
-def draw_shapes(rgb: np.ndarray, graph: "ShapeGraph", *, min_side: int | None = 480) -> np.ndarray:
-    """Every node's primitive over the image, with its id at the centroid (RGB uint8).
+def draw_shapes(rgb: np.ndarray, graph: "ShapeGraph", *, min_side: int | None = 480,
+                keep_clear: Sequence[Sequence[float]] = ()) -> np.ndarray:
+    """Every node's primitive over the image, with its id at the centroid (RGB uint8); no label
+    covers the pixels ``keep_clear`` (the in-points, drawn afterwards).
 
     Images whose short side is below ``min_side`` are enlarged by an integer factor first."""
     img, k = _canvas(rgb, min_side)
@@ -134,27 +150,65 @@ def draw_shapes(rgb: np.ndarray, graph: "ShapeGraph", *, min_side: int | None = 
         _fill(img, _to_canvas(node.polygon_px, k), color, 0.25)
         _poly(img, _to_canvas(primitive_outline(node), k), color, th)
     labels = _Labels(img, scale)
+    keep_off(labels, keep_clear, k, th)
     for node in graph.nodes:
         labels.add(node.id, _to_canvas(node.centroid_px, k), (255, 255, 255))
     return img
 
 
-def grasp_bar(observation: "Observation", grasp: "GraspPose") -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The grasp centre and the two finger positions (opening width apart), in pixels."""
-    pos = np.asarray(grasp.position_camera_m, dtype=np.float64)
-    closing = np.asarray(grasp.rotation_camera, dtype=np.float64)[:, 0]
-    ends = np.stack([pos - closing * grasp.width_m / 2.0, pos + closing * grasp.width_m / 2.0])
-    px = observation.intrinsics.project(np.vstack([pos[None], ends]))
-    return px[0], px[1], px[2]
+def _dashed(img: np.ndarray, pts: np.ndarray, color: tuple[int, int, int], thickness: int, dash: float) -> None:
+    import cv2
+
+    q = np.vstack([pts, pts[:1]])
+    for a, b in zip(q[:-1], q[1:]):
+        n = max(1, int(np.linalg.norm(b - a) // dash))
+        for j in range(0, n, 2):
+            p0, p1 = a + (b - a) * j / n, a + (b - a) * min(j + 1, n) / n
+            cv2.line(img, tuple(np.round(p0).astype(int)), tuple(np.round(p1).astype(int)), color, thickness,
+                     cv2.LINE_AA)
+
+
+def _grasp_marks(img: np.ndarray, observation: "Observation", grasp: "GraspPose", bar: tuple, k: int,
+                 th: int, labels: "_Labels") -> None:
+    """The opening bar with finger ticks and its width in cm, the approach arrow, the contacts."""
+    import cv2
+
+    centre, f0, f1 = bar
+    color = GRASP_COLOR if grasp.feasible else (255, 0, 0)
+    a, b = tuple(np.round(f0).astype(int)), tuple(np.round(f1).astype(int))
+    cv2.line(img, a, b, color, th * 2, cv2.LINE_AA)
+    d = (f1 - f0) / max(float(np.linalg.norm(f1 - f0)), 1e-9)
+    tick = np.array([-d[1], d[0]]) * max(4.0, 6.0 * th)
+    for end in (f0, f1):
+        cv2.line(img, tuple(np.round(end - tick).astype(int)), tuple(np.round(end + tick).astype(int)),
+                 color, th * 2, cv2.LINE_AA)
+    start, tip, _ = approach_arrow(observation, grasp)
+    start, tip = _to_canvas(start, k), _to_canvas(tip, k)
+    c = tuple(np.round(centre).astype(int))
+    if np.isfinite(np.vstack([start, tip])).all() and np.linalg.norm(tip - start) >= 10 * th:
+        cv2.arrowedLine(img, tuple(np.round(start).astype(int)), c, color, th * 2, cv2.LINE_AA,
+                        tipLength=min(0.4, 12.0 * th / float(np.linalg.norm(tip - start))))
+    else:  # along the view ray: a circled cross (into the picture)
+        r = int(max(6, 7 * th))
+        cv2.circle(img, c, r, color, th, cv2.LINE_AA)
+        q = int(r * 0.7)
+        cv2.line(img, (c[0] - q, c[1] - q), (c[0] + q, c[1] + q), color, th, cv2.LINE_AA)
+        cv2.line(img, (c[0] - q, c[1] + q), (c[0] + q, c[1] - q), color, th, cv2.LINE_AA)
+    cv2.circle(img, c, max(2, 3 * th), color, -1, cv2.LINE_AA)
+    for p in _to_canvas(contact_pixels(observation, grasp), k):
+        if np.isfinite(p).all():
+            q = tuple(np.round(p).astype(int))
+            cv2.circle(img, q, max(3, 3 * th) + th, (0, 0, 0), -1, cv2.LINE_AA)
+            cv2.circle(img, q, max(3, 3 * th), CONTACT_COLOR, -1)
+    labels.add(f"{grasp.width_m * 100:.1f} cm", f1 + d * max(14.0, 12.0 * th), color)
 
 
 def draw_overlay(observation: "Observation", graph: "ShapeGraph", reasoning: "PartReasoning | None" = None,
                  grasp: "GraspPose | None" = None, *, min_side: int | None = 480) -> np.ndarray:
-    """The image with the parts, their primitives, ids and labels, the selection and the grasp (RGB).
+    """The image with the parts, their primitives, ids and labels, the selection, the grasp
+    (opening, approach, contacts and the parts they lie on) and the in-points (RGB).
 
     Images whose short side is below ``min_side`` are enlarged by an integer factor first."""
-    import cv2
-
     img, k = _canvas(observation.rgb, min_side)
     scale, th = _style(img.shape)
     selected = reasoning.top_id if reasoning is not None and reasoning.ranking else None
@@ -169,11 +223,18 @@ def draw_overlay(observation: "Observation", graph: "ShapeGraph", reasoning: "Pa
     bar = grasp_bar(observation, grasp) if grasp is not None else None
     if bar is not None:
         bar = tuple(_to_canvas(p, k) for p in bar)
-    if bar is not None and np.isfinite(np.vstack(bar)).all():  # keep labels off the grasp
+        if not np.isfinite(np.vstack(bar)).all():
+            bar = None
+    if bar is not None:  # keep labels off the grasp
         q = np.vstack(bar)
         r = max(4.0, 6.0 * th)
         labels.boxes.append((int(q[:, 0].min() - r), int(q[:, 1].min() - r), int(q[:, 0].max() + r),
                              int(q[:, 1].max() + r)))
+    keep_off(labels, observation.in_points, k, th)  # and off the in-points
+    touched = contact_node_ids(observation, graph, grasp) if grasp is not None else []
+    for node in graph.nodes:
+        if node.id in touched:
+            _dashed(img, _to_canvas(node.polygon_px, k), CONTACT_COLOR, th, max(6.0, 5.0 * th))
     for node in graph.nodes:
         text = node.id
         if reasoning is not None:
@@ -187,17 +248,8 @@ def draw_overlay(observation: "Observation", graph: "ShapeGraph", reasoning: "Pa
             text += f" {node.label}"
         labels.add(text, _to_canvas(node.centroid_px, k), SELECTED_COLOR if node.id == selected else (255, 255, 255))
     if grasp is not None and bar is not None:
-        centre, f0, f1 = bar
-        if np.isfinite(np.vstack([centre, f0, f1])).all():
-            color = GRASP_COLOR if grasp.feasible else (255, 0, 0)
-            a, b = tuple(np.round(f0).astype(int)), tuple(np.round(f1).astype(int))
-            cv2.line(img, a, b, color, th * 2, cv2.LINE_AA)
-            d = (f1 - f0) / max(float(np.linalg.norm(f1 - f0)), 1e-9)
-            tick = np.array([-d[1], d[0]]) * max(4.0, 6.0 * th)
-            for end in (f0, f1):
-                cv2.line(img, tuple(np.round(end - tick).astype(int)), tuple(np.round(end + tick).astype(int)),
-                         color, th * 2, cv2.LINE_AA)
-            cv2.circle(img, tuple(np.round(centre).astype(int)), max(2, 3 * th), color, -1, cv2.LINE_AA)
+        _grasp_marks(img, observation, grasp, bar, k, th, labels)
+    mark_in_points(img, observation.in_points, k)
     return img
 
 

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from shapegrasp.artifacts import Decomposition, ObjectMask, Observation
 from shapegrasp.decomposition.mask_decomposition import MaskDecompositionSettings, decompose_mask
-from shapegrasp.decomposition.pictures import write_parts_picture
+from shapegrasp.picture_parts import decomposition_picture, write_picture
 from shapegrasp.registry import register
 from shapegrasp.stage_kinds import Decomposer2D
 
@@ -24,6 +24,7 @@ class Coacd2D(Decomposer2D):
         p = self.params
         folder = self.context.cache_dir / "decomposition" if p.cache else None
         result, self.last_timings = decompose_mask(mask.for_image(observation.width, observation.height), p, folder)
-        write_parts_picture(self.picture_path("parts_2d.png"), observation.rgb, result.parts,
-                            f"2D: {result.n_parts} parts, gamma {result.gamma:g}")
+        path = self.picture_path("parts_2d.png")  # labelled "2D part i": the run names the nodes later
+        if path is not None:
+            write_picture(path, decomposition_picture(observation, result))
         return result

@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 from shapegrasp.artifacts import Decomposition, ObjectMask, ObjectPoints, Observation
-from shapegrasp.decomposition.pictures import write_parts_picture
 from shapegrasp.decomposition.point_decomposition import PointDecompositionSettings, decompose_points
+from shapegrasp.picture_parts import decomposition_picture, write_picture
 from shapegrasp.registry import register
 from shapegrasp.stage_kinds import Decomposer3D
 
@@ -34,7 +34,7 @@ class Coacd3D(Decomposer3D):
             mask.for_image(observation.width, observation.height), points, pixels, object_points.support_plane,
             observation.intrinsics, p, folder)
         if result.available:
-            gamma = "convexity gate" if result.gamma is None else f"gamma {result.gamma:g}"
-            write_parts_picture(self.picture_path("parts_3d.png"), observation.rgb, result.parts,
-                                f"3D: {result.n_parts} parts, {gamma}")
+            path = self.picture_path("parts_3d.png")  # labelled "3D part i": the run names the nodes later
+            if path is not None:
+                write_picture(path, decomposition_picture(observation, result))
         return result

@@ -19,7 +19,8 @@ class ShapeGraphBuilder(GraphBuilder):
     the part outline): length / width are robust PCA extents of those points on the support
     plane (or parallel to the image when there is no plane), the cm^2 area sums each
     pixel's footprint on that plane. A part with fewer than ``min_points`` valid points has
-    no metric attributes. Writes ``shapes.png`` (primitives and ids over the image).
+    no metric attributes. Writes ``shapes.png`` (primitives and ids over the image,
+    titled, with a legend and the in-points).
 
     Primitive choice and its tie-breaks (circle test first; three simplified points ->
     triangle; else rectangle unless the ellipse's IoU with the part beats the rectangle's
@@ -39,7 +40,7 @@ class ShapeGraphBuilder(GraphBuilder):
             self.context.logger.warning("shape_graph: %s", "; ".join(graph.notes))
         path = self.picture_path("shapes.png")
         if path is not None:
-            from shapegrasp.drawing import draw_shapes, save_png
+            from shapegrasp.picture_parts import shapes_picture, write_picture
 
-            save_png(path, draw_shapes(observation.rgb, graph))
+            write_picture(path, shapes_picture(observation, graph, parts))
         return graph
