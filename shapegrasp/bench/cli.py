@@ -4,6 +4,7 @@ Examples:
   python -m shapegrasp.bench                              # 49 items, default pipeline, no executor
   python -m shapegrasp.bench --executor --out outputs/bench_lift
   python -m shapegrasp.bench llm=starling decomp=2d --first 5
+  python -m shapegrasp.bench --split dev --sample 8 --pictures --out /tmp/bench_look   # report.html
   python -m shapegrasp.bench --suite paper --backends gpt4,starling
   python -m shapegrasp.bench --report-only --out outputs/bench
   python -m shapegrasp.bench --split dev --camera oblique --executor --out outputs/bench_dev
@@ -48,7 +49,14 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
                         "docs/benchmark/test_split_log.json in a checkout, else <out>/test_split_log.json)")
     p.add_argument("--tasks", default="all", help="'all' or comma-separated item indices, item ids "
                    "(e.g. 07_hammer_02_hand_over) or object ids (default: all)")
-    p.add_argument("--first", type=int, default=None, help="only the first N of the selected items")
+    pick = p.add_mutually_exclusive_group()
+    pick.add_argument("--first", type=int, default=None,
+                      help="only the first N of the selected items, in split order (grouped by object: "
+                           "--first 5 of the paper split is five mugs, one category)")
+    pick.add_argument("--sample", type=int, default=None,
+                      help="N of the selected items spread over the categories: round-robin over the "
+                           "categories, then their tasks and phrasings, in orders drawn from --seed "
+                           "(the same N items for the same seed)")
     p.add_argument("--camera", choices=tuple(CAMERAS), default="top-down",
                    help="top-down: the overhead camera (scene=sim); oblique: scene=sim_oblique, the camera "
                         "on a sphere around the object at a random azimuth and an elevation of 30-75 degrees, "
@@ -97,7 +105,7 @@ def bench_settings(args: argparse.Namespace):
 
     phrasings = args.phrasings or ("first" if args.camera == "oblique" else "all")
     return BenchSettings(out_dir=args.out, overrides=list(args.overrides), split=args.split, tasks=args.tasks,
-                         first=args.first, executor=args.executor, seed=args.seed,
+                         first=args.first, sample=args.sample, executor=args.executor, seed=args.seed,
                          segmenter=args.segmenter, pictures=args.pictures,
                          cache_dir=args.cache_dir, retry_failed=args.retry_failed,
                          jobs=max(1, args.jobs), baselines=args.baselines, camera=args.camera,
@@ -131,7 +139,8 @@ def _run(args: argparse.Namespace) -> int:
     suite = args.suite or ("main" if args.split == "paper" else "headline")
     variants = suite_variants(suite, backends)
     settings = bench_settings(args)
-    items = select_items(args.tasks, args.first, args.split, phrasings=settings.phrasings, camera=args.camera)
+    items = select_items(args.tasks, args.first, args.split, phrasings=settings.phrasings, camera=args.camera,
+                         sample=args.sample, seed=args.seed)
     n_items = len(items)
     test_log = args.test_log or default_log_path(args.out)
     if args.report_only:
@@ -150,15 +159,29 @@ def _run(args: argparse.Namespace) -> int:
     info = {"suite": suite, "split": args.split, "camera": args.camera, "phrasings": settings.phrasings,
             "overrides": list(args.overrides), "seed": args.seed,
             "executor": args.executor, "segmenter": args.segmenter, "tasks": args.tasks,
-            "first": args.first, "n_items": n_items, "backends": backends, "test_log": str(test_log)}
+            "first": args.first, "sample": args.sample, "n_items": n_items, "backends": backends, "test_log": str(test_log)}
     metrics = write_outputs(args.out, log, variants, unavailable, info)
     key = split_key(args.split, args.camera)
     split_m = ((metrics["splits"].get(key) or {}).get("variants") or {}).get("main")
     main_m = split_m["metrics"] if split_m else None
     if main_m:
-        print(f"{key} main: part selection {main_m['part_selection']}, part id {main_m['part_identification']} "
-              f"({main_m['part_identification_target']}), lift {main_m['lift_success']} (strict), "
-              f"{main_m['lift_success_lenient']} (lenient), {main_m['n_errors']} errors, "
-              f"median {main_m['time_median_s']} s/item")
-    print(f"wrote {args.out / 'metrics.json'} and {args.out / 'report.md'}")
+        print(console_line(key, main_m))
+    print(f"wrote {args.out / 'metrics.json'}, {args.out / 'report.md'} and {args.out / 'report.html'}")
     return 0
+
+
+def _num(x: object) -> str:
+    return "n/a" if x is None else str(x)
+
+
+def console_line(key: str, m: dict) -> str:
+    """The one line a run ends with: the main variant's figures; a figure that was not measured
+    says why instead of 'None' (no executor, no labelled node, no item finished)."""
+    pid = (f"part id {m['part_identification']} ({_num(m.get('part_identification_target'))})"
+           if m.get("part_identification") is not None else "part id: n/a (no labelled node)")
+    lift = (f"lift {_num(m.get('lift_success'))} (strict), {_num(m.get('lift_success_lenient'))} (lenient)"
+            if m.get("n_lifts") else "lift: not run (no --executor)")
+    time = (f"median {m['time_median_s']} s/item" if m.get("time_median_s") is not None
+            else "median time: n/a (no item finished)")
+    return (f"{key} main: part selection {_num(m.get('part_selection'))}, {pid}, {lift}, "
+            f"{m.get('n_errors', 0)} errors, {time}")

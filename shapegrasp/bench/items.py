@@ -85,9 +85,11 @@ def split_items(split: str = "paper") -> list[BenchItem]:
 
 
 def select_items(spec: str = "all", first: int | None = None, split: str = "paper", *,
-                 phrasings: str = "all", camera: str = "top-down") -> list[BenchItem]:
+                 phrasings: str = "all", camera: str = "top-down", sample: int | None = None,
+                 seed: int = 0) -> list[BenchItem]:
     """Items of a split by a selection: 'all' or entries, comma-separated; with ``phrasings``
-    'first' only each task's first phrasing; then the first N; ids suffixed for the camera.
+    'first' only each task's first phrasing; then the first N, or (``sample``) N spread over
+    the categories for the seed (:mod:`.sampling`); ids suffixed for the camera.
 
     An entry may be an item index ('7'), an item id ('07_hammer_01_hand_over',
     'dev.mug_01.hot_handover#1'), a task-set item ('dev.mug_01.hot_handover': all its
@@ -106,7 +108,18 @@ def select_items(spec: str = "all", first: int | None = None, split: str = "pape
         if first < 1:
             raise InputError(f"--first must be at least 1, got {first}")
         items = items[:first]
+    if sample is not None:
+        if first is not None:
+            raise InputError("give --first or --sample, not both")
+        from .sampling import sample_spread
+
+        items = sample_spread(items, sample, seed)
     return [replace(it, item_id=it.item_id + suffix, camera=camera) for it in items] if suffix else items
+
+
+def run_subdir(variant: str, item_id: str) -> str:
+    """Where an item's run folder is, relative to the output folder (pictures, result.json)."""
+    return f"runs/{variant}/{item_id.replace('#', '_')}"
 
 
 def _pick_items(spec: str, items: list[BenchItem]) -> list[BenchItem]:

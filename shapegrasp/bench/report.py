@@ -7,6 +7,8 @@ from .items import split_key
 from .report_cameras import camera_section
 from .report_failures import failure_section
 from .report_headline import headline, protocol
+from .report_time import PAPER_TIME_NOTE, is_offline, time_contents, time_section
+from .sampling import selection_text
 from .suites import THRESHOLD_OBJECTS
 
 # The paper's baselines (real robot; Table II), shown beside our rows. The paper's figures
@@ -47,12 +49,15 @@ def _not_run(metrics: dict[str, Any], name: str, what: str | None) -> str:
     return f"not run: {why}" if why else f"not run{f' (needs {what})' if what else ''}"
 
 
-def _main_backend(metrics: dict[str, Any]) -> str | None:
-
+def _run_main(metrics: dict[str, Any]) -> dict[str, Any]:
+    """The main variant's entry of the last run's split and camera ({} when it has none)."""
     s = metrics.get("settings") or {}
     key = split_key(s.get("split", "paper"), s.get("camera", "top-down"))
-    main = (((metrics.get("splits") or {}).get(key) or {}).get("variants") or {}).get("main") or {}
-    return main.get("backend")
+    return (((metrics.get("splits") or {}).get(key) or {}).get("variants") or {}).get("main") or {}
+
+
+def _main_backend(metrics: dict[str, Any]) -> str | None:
+    return _run_main(metrics).get("backend")
 
 
 def backend_of(metrics: dict[str, Any], name: str) -> str | None:
@@ -71,9 +76,6 @@ def _table2(metrics: dict[str, Any]) -> list[str]:
     lines = ["| Model | Part ID (target) | Part Sel. | Lift Success | Time (s, median) | LLM: s per call / tokens/s (generating) / cut at budget | "
              "Paper: Part ID (target) / Sel. / Success / Time |",
              "|---|---|---|---|---|---|---|"]
-    for base, p in PAPER["table2_baselines"].items():
-        lines.append(f"| {base} (paper baseline) | not reproduced | not reproduced | not reproduced | - | - | "
-                     f"N/A / {_f(p['part_selection'])} / {_f(p['lift_success'])} / {p['time_s']} |")
     main = metrics.get("variants", {}).get("main")
     rows = ([("main", {**main, "title": f"ShapeGrasp, main run (`{main.get('backend') or 'n/a'}`)",
                        "paper": PAPER["main"]})] if main else []) + _rows(metrics, "table2")
@@ -84,8 +86,15 @@ def _table2(metrics: dict[str, Any]) -> list[str]:
                          f"{_paper_cells(v.get('paper') or {})} |")
             continue
         lines.append(f"| {v.get('title', name)} | {_f(m['part_identification'])} ({_f(m['part_identification_target'])}) | "
-                     f"{_f(m['part_selection'])} | {_lift(m)} | {_f(m['time_median_s'])} | {_llm_cells(m.get('llm'))} | "
+                     f"{_f(m['part_selection'])} | {_lift(m)} | {_f(m['time_median_s'])} | "
+                     f"{'no LLM (offline reasoner)' if is_offline(v) else _llm_cells(m.get('llm'))} | "
                      f"{_paper_cells(v.get('paper') or {})} |")
+    if main:
+        lines += ["", f"Time: {time_contents(main)}. The paper's column ({PAPER['main']['time_s']} s for ShapeGrasp): "
+                  f"{PAPER_TIME_NOTE}."]
+    base = "; ".join(f"{b}: Part Sel. {_f(p['part_selection'])}, Lift {_f(p['lift_success'])}, {p['time_s']} s"
+                     for b, p in PAPER["table2_baselines"].items())
+    lines += ["", f"The paper's own baselines, not reproduced here (no rows): {base}."]
     return lines
 
 
@@ -118,6 +127,7 @@ def render_report(metrics: dict[str, Any]) -> str:
            f"`{s.get('suite')}`, {s.get('n_items')} runs ({s.get('phrasings', 'all')} phrasings), "
            f"seed {s.get('seed')}, segmenter `{s.get('segmenter')}`, executor "
            f"{'jaco_sim (lift attempted)' if s.get('executor') else 'off'}",
+           f"- items: {selection_text(s)}",
            f"- pipeline overrides: `{' '.join(s.get('overrides') or []) or '(defaults)'}`",
            f"- main variant's reasoner backend: `{_main_backend(metrics) or 'n/a'}`", "",
            "Read these numbers as what they are: simulated objects built from labelled primitive "
@@ -129,6 +139,9 @@ def render_report(metrics: dict[str, Any]) -> str:
 
     out += headline(metrics) + camera_section(metrics) + failure_section(metrics) + protocol(metrics)
     if not metrics.get("variants"):
+        run_main = _run_main(metrics)
+        if run_main.get("metrics"):
+            out += time_section(run_main, PAPER["main"]["time_s"]) + [""]
         return "\n".join(out + _errors(metrics)) + "\n"
     out += ["## Table II analogue: main results (paper suite)", ""] + _table2(metrics) + [""]
     out += ["Part ID: the node's label names the ground-truth part covering most of its pixels "
@@ -149,12 +162,7 @@ def render_report(metrics: dict[str, Any]) -> str:
     out += [""]
     out += _threshold_section(metrics)
     if main:
-        out += ["## Time (main variant)", "",
-                f"Median per item {_f(main['time_median_s'], 3)} s; all items {_f(main['time_total_s'], 1)} s "
-                f"(sum of stage times; wall clock in `results.jsonl`).", "",
-                "| Stage | Median (s) | Total (s) |", "|---|---|---|"]
-        for k, v in main["stage_median_s"].items():
-            out.append(f"| {k} | {v:.4f} | {main['stage_total_s'][k]:.2f} |")
+        out += time_section(metrics["variants"]["main"], PAPER["main"]["time_s"])
         out += ["", f"3D decomposition chosen for {_f(main['decomposition_3d_share'])} of items; "
                 f"mean {_f(main['n_parts_mean'])} parts.", ""]
     out += _errors(metrics)

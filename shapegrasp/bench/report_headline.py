@@ -23,6 +23,18 @@ CAMERA_TITLES = {"oblique": "oblique camera (scene=sim_oblique: random azimuth, 
                             "neighbours touching the object, stereo depth)"}
 
 
+HEADLINE_TEXT = ("Part Sel.: both planned finger contacts lie on pixels of an accepted part. Lift (strict): "
+                 "the object rose at least 5 cm and, at the end of the hold, is pinched between the thumb and "
+                 "a finger whose pads press on an accepted part and on no avoided part; lenient: lifted, "
+                 "still in the hand, a finger touched an accepted part at some moment. Baselines rank the "
+                 "graph's nodes by a task-blind rule and use the same planner; 'object name withheld' is "
+                 "the pipeline with \"an object\" in the prompt. The oracle row is an upper bound, not a "
+                 "baseline: it ranks the nodes by the item's accepted parts (ground truth) and uses the same "
+                 "planner and arm, so it measures perception + planning + execution when the part is right. "
+                 "Paraphrase consistency: the share of tasks "
+                 "whose phrasings all had their grasp on the same part.")
+
+
 def split_title(key: str) -> str:
     """The heading of a metrics split key ('dev', 'dev@oblique')."""
     split, _, camera = key.partition("@")
@@ -53,7 +65,7 @@ def best_baseline(m: dict[str, Any], no_name: dict[str, Any] | None) -> tuple[st
     return name, cands[name]
 
 
-def _row(title: str, m: dict[str, Any], *, lift: bool, pipeline: bool) -> str:
+def _cells(title: str, m: dict[str, Any], *, lift: bool, pipeline: bool) -> list[str]:
     cons = (m.get("paraphrase_consistency") or {}).get("share") if pipeline else None
     pid = f"{_f(m.get('part_identification'))} ({_f(m.get('part_identification_target'))})" if pipeline else "-"
     cells = [title, _f(m.get("part_selection"))]
@@ -61,21 +73,15 @@ def _row(title: str, m: dict[str, Any], *, lift: bool, pipeline: bool) -> str:
         cells += [_f(m.get("lift_success")), _f(m.get("lift_success_lenient")),
                   _f(m.get("lift_success_2_attempts")) if pipeline else "-"]
     cells += [_f(cons) if pipeline else "-", pid]
-    return "| " + " | ".join(cells) + " |"
+    return cells
 
 
-def headline(metrics: dict[str, Any]) -> list[str]:
-    out = ["## Headline: the pipeline beside its baselines, on the same items and nodes", "",
-           "Part Sel.: both planned finger contacts lie on pixels of an accepted part. Lift (strict): "
-           "the object rose at least 5 cm and, at the end of the hold, is pinched between the thumb and "
-           "a finger whose pads press on an accepted part and on no avoided part; lenient: lifted, "
-           "still in the hand, a finger touched an accepted part at some moment. Baselines rank the "
-           "graph's nodes by a task-blind rule and use the same planner; 'object name withheld' is "
-           "the pipeline with \"an object\" in the prompt. The oracle row is an upper bound, not a "
-           "baseline: it ranks the nodes by the item's accepted parts (ground truth) and uses the same "
-           "planner and arm, so it measures perception + planning + execution when the part is right. "
-           "Paraphrase consistency: the share of tasks "
-           "whose phrasings all had their grasp on the same part.", ""]
+def headline_tables(metrics: dict[str, Any]) -> list[dict[str, Any]]:
+    """The headline's figures per split and camera, formatted once for report.md and report.html:
+    ``key``, ``title``, ``n``, ``margin`` (text), ``ours``, ``best_name``, ``best``, ``header`` and
+    ``rows`` (cells as printed), ``inconsistent`` (tasks whose phrasings disagreed) and the
+    ``per_category`` / ``per_tag`` breakdowns (header and rows, or None)."""
+    out = []
     for split, entry in (metrics.get("splits") or {}).items():
         main = ((entry or {}).get("variants") or {}).get("main")
         if not main:
@@ -85,45 +91,64 @@ def headline(metrics: dict[str, Any]) -> list[str]:
         lift = bool(m.get("n_lifts"))
         name, best = best_baseline(m, no_name)
         margin = None if best is None or m.get("part_selection") is None else m["part_selection"] - best
-        out += [f"### {split_title(split)}: {m['n_items']} runs", "",
-                f"**Margin over the best baseline (Part Selection): {_signed(margin)}** "
-                f"(ShapeGrasp {_f(m.get('part_selection'))} vs {name} {_f(best)}).", ""]
-        head = "| Method | Part Sel. |" + (" Lift (strict) | Lift (lenient) | Lift (strict, 2 attempts) |" if lift else "")
-        head += " Paraphrase consistency | Part ID (target) |"
-        out += [head, "|" + "---|" * (head.count("|") - 1)]
-        out.append(_row(f"ShapeGrasp ({main.get('backend_title') or main.get('backend') or 'n/a'})", m,
-                        lift=lift, pipeline=True))
+        header = ["Method", "Part Sel."] + (["Lift (strict)", "Lift (lenient)", "Lift (strict, 2 attempts)"]
+                                            if lift else []) + ["Paraphrase consistency", "Part ID (target)"]
+        rows = [_cells(f"ShapeGrasp ({main.get('backend_title') or main.get('backend') or 'n/a'})", m,
+                       lift=lift, pipeline=True)]
         if no_name is not None:
-            out.append(_row("object name withheld", no_name, lift=lift, pipeline=True))
-        for key, title in BASELINE_TITLES.items():
+            rows.append(_cells("object name withheld", no_name, lift=lift, pipeline=True))
+        for key, title in [*BASELINE_TITLES.items(), (ORACLE_KEY, ORACLE_TITLE)]:
             b = (m.get("baselines") or {}).get(key)
             if b is not None:  # a baseline whose grasps were not tried by the arm shows n/a for the lift
-                out.append(_row(title, b, lift=lift, pipeline=False))
-        oracle = (m.get("baselines") or {}).get(ORACLE_KEY)
-        if oracle is not None:
-            out.append(_row(ORACLE_TITLE, oracle, lift=lift, pipeline=False))
+                rows.append(_cells(title, b, lift=lift, pipeline=False))
         cons = m.get("paraphrase_consistency") or {}
-        if cons.get("inconsistent"):
-            out += ["", f"Tasks whose phrasings disagreed ({len(cons['inconsistent'])} of {cons['n_tasks']}): "
-                    + ", ".join(f"`{g}`" for g in cons["inconsistent"])]
-        out += [""] + breakdown(entry, "per_category", "category") + breakdown(entry, "per_tag", "tag")
+        out.append({"key": split, "title": split_title(split), "n": m["n_items"], "margin": _signed(margin),
+                    "ours": _f(m.get("part_selection")), "best_name": name, "best": _f(best),
+                    "header": header, "rows": rows, "inconsistent": list(cons.get("inconsistent") or []),
+                    "n_tasks": cons.get("n_tasks"),
+                    "per_category": breakdown_rows(entry, "per_category", "category"),
+                    "per_tag": breakdown_rows(entry, "per_tag", "tag")})
     return out
 
 
-def breakdown(entry: dict[str, Any], key: str, what: str) -> list[str]:
-    """The main variant's margin over its best baseline per category (or tag)."""
+def _md_table(header: list[str], rows: list[list[str]]) -> list[str]:
+    return (["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+            + ["| " + " | ".join(r) + " |" for r in rows])
+
+
+def headline(metrics: dict[str, Any]) -> list[str]:
+    out = ["## Headline: the pipeline beside its baselines, on the same items and nodes", "", HEADLINE_TEXT, ""]
+    for t in headline_tables(metrics):
+        out += [f"### {t['title']}: {t['n']} runs", "",
+                f"**Margin over the best baseline (Part Selection): {t['margin']}** "
+                f"(ShapeGrasp {t['ours']} vs {t['best_name']} {t['best']}).", ""]
+        out += _md_table(t["header"], t["rows"])
+        if t["inconsistent"]:
+            out += ["", f"Tasks whose phrasings disagreed ({len(t['inconsistent'])} of {t['n_tasks']}): "
+                    + ", ".join(f"`{g}`" for g in t["inconsistent"])]
+        out += [""]
+        for what in ("category", "tag"):
+            b = t[f"per_{what}"]
+            if b:
+                out += [f"Per {what}: ShapeGrasp's Part Selection, the best baseline's, the margin, strict Lift.",
+                        ""] + _md_table(b["header"], b["rows"]) + [""]
+    return out
+
+
+def breakdown_rows(entry: dict[str, Any], key: str, what: str) -> dict[str, Any] | None:
+    """The main variant's margin over its best baseline per category (or tag): header and rows."""
     rows = entry.get(key) or {}
     if not rows:
-        return []
-    out = [f"Per {what}: ShapeGrasp's Part Selection, the best baseline's, the margin, strict Lift.", "",
-           f"| {what.capitalize()} | Runs | ShapeGrasp | Best baseline | Margin | Lift (strict) |", "|---|---|---|---|---|---|"]
+        return None
+    out = []
     for name, m in rows.items():
         bname, best = best_baseline(m, None)
         margin = None if best is None or m.get("part_selection") is None else m["part_selection"] - best
         lift = _f(m.get("lift_success")) if m.get("n_lifts") else "-"
-        out.append(f"| {name} | {m['n_items']} | {_f(m.get('part_selection'))} | {_f(best)} ({bname}) | "
-                   f"{_signed(margin)} | {lift} |")
-    return out + [""]
+        out.append([name, str(m["n_items"]), _f(m.get("part_selection")), f"{_f(best)} ({bname})",
+                    _signed(margin), lift])
+    return {"header": [what.capitalize(), "Runs", "ShapeGrasp", "Best baseline", "Margin", "Lift (strict)"],
+            "rows": out}
 
 
 def protocol(metrics: dict[str, Any]) -> list[str]:

@@ -20,7 +20,7 @@ from shapegrasp.api import Session
 from shapegrasp.errors import InputError, MissingDependencyError, ShapeGraspError
 from shapegrasp.objects.catalog import make_object, object_name
 
-from .items import BenchItem, compose_item, select_items
+from .items import BenchItem, compose_item, run_subdir, select_items
 from .metrics import score_run
 from .results_store import ResultsLog
 from .settings import BenchSettings
@@ -48,7 +48,7 @@ def run_item(item: BenchItem, variant: Variant, settings: BenchSettings, session
     t0 = time.perf_counter()
     try:
         cfg = compose_item(task, settings, variant, session)
-        run_dir = settings.out_dir / "runs" / variant.name / item.item_id.replace("#", "_")
+        run_dir = settings.out_dir / run_subdir(variant.name, item.item_id)
         out = session.run(cfg, run_dir, write_pictures=settings.pictures)
         record.update(score_run(out.artifacts, accepted_parts=task.accepted_parts,
                                 avoid_parts=task.avoid_parts, category=category))
@@ -140,7 +140,7 @@ def run_variants(variants: list[Variant], settings: BenchSettings, *,
     settings.out_dir.mkdir(parents=True, exist_ok=True)
     log = ResultsLog(settings.out_dir / "results.jsonl")
     items = select_items(settings.tasks, settings.first, settings.split, phrasings=settings.phrasings,
-                         camera=settings.camera)
+                         camera=settings.camera, sample=settings.sample, seed=settings.seed)
     unavailable: dict[str, str] = {}
     todo: list[tuple[Variant, BenchItem]] = []
     for v in variants:

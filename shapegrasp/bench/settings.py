@@ -14,6 +14,7 @@ class BenchSettings:
     split: str = "paper"  # paper (the paper's 49 tasks) | dev | test (the task set, every paraphrase)
     tasks: str = "all"  # all | comma-separated item ids, object ids or item indices
     first: int | None = None  # then keep only the first N of those
+    sample: int | None = None  # or N of those spread over the categories (bench.sampling), by the seed
     executor: bool = False
     seed: int = 0
     segmenter: str = "mask"

@@ -180,10 +180,13 @@ def view_summary(records: list[dict[str, Any]]) -> dict[str, Any]:
 
 def write_outputs(out_dir: Path, log: ResultsLog, variants: list[Variant],
                   unavailable: dict[str, str], settings: dict[str, Any]) -> dict[str, Any]:
-    """Write metrics.json, report.md and (when the threshold suite ran) threshold.png."""
+    """Write metrics.json, report.md, report.html and (when the threshold suite ran) threshold.png."""
+    from .html_report import write_html
+
     metrics = build_metrics(log, variants, unavailable, settings)
     if metrics["threshold"]:
         plot_threshold(metrics["threshold"], out_dir / "threshold.png")
     write_json_atomic(out_dir / "metrics.json", metrics)
     (out_dir / "report.md").write_text(render_report(metrics), encoding="utf-8")
+    write_html(out_dir, list(log), metrics)
     return metrics
