@@ -16,6 +16,7 @@ only the others run. Pipeline overrides are Hydra overrides, as for `python -m s
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from pathlib import Path
 
@@ -160,14 +161,26 @@ def _run(args: argparse.Namespace) -> int:
             "overrides": list(args.overrides), "seed": args.seed,
             "executor": args.executor, "segmenter": args.segmenter, "tasks": args.tasks,
             "first": args.first, "sample": args.sample, "n_items": n_items, "backends": backends, "test_log": str(test_log)}
+    if args.report_only:  # the report describes the last run, not this command's defaults
+        last = last_run_settings(args.out)
+        if last:
+            info = {**last, "test_log": str(test_log)}
     metrics = write_outputs(args.out, log, variants, unavailable, info)
-    key = split_key(args.split, args.camera)
+    key = split_key(info.get("split", args.split), info.get("camera", args.camera))
     split_m = ((metrics["splits"].get(key) or {}).get("variants") or {}).get("main")
     main_m = split_m["metrics"] if split_m else None
     if main_m:
         print(console_line(key, main_m))
     print(f"wrote {args.out / 'metrics.json'}, {args.out / 'report.md'} and {args.out / 'report.html'}")
     return 0
+
+
+def last_run_settings(out: Path) -> dict:
+    """The settings of the last run written to ``out`` (its metrics.json), {} when there is none."""
+    try:
+        return dict(json.loads((out / "metrics.json").read_text(encoding="utf-8")).get("settings") or {})
+    except (OSError, ValueError):
+        return {}
 
 
 def _num(x: object) -> str:
