@@ -6,31 +6,22 @@ default config) and the real knife frame (tests/data/shapegrasp_knife)."""
 from __future__ import annotations
 
 import json
-from pathlib import Path
 
 import cv2
 import numpy as np
 import pytest
 
-from shapegrasp.api import compose_config, run_pipeline
+from support.run_frames import FRAMES, run_frame
+
 from shapegrasp.drawing import approach_arrow, contact_node_ids, contact_pixels
 from shapegrasp.picture_parts import decomposition_picture, part_labels, part_node_ids, shapes_picture
 from shapegrasp.picture_titles import CONTACT_COLOR, IN_POINT_COLOR, short_reason
 from shapegrasp.run_pictures import mask_picture, overlay_picture
 
-KNIFE = Path(__file__).resolve().parents[1] / "data" / "shapegrasp_knife"
-FRAMES = {
-    "sample": [],
-    "knife": ["scene=rgbd", f"scene.rgb={KNIFE / 'knife_rgb.png'}", f"scene.depth={KNIFE / 'knife_depth.npy'}",
-              f"scene.camera={KNIFE / 'camera.json'}", f"scene.confidence={KNIFE / 'knife_confidence.png'}",
-              "scene.in_points=[[400,230],[700,220]]", "object=knife", "task=cut"],
-}
-
 
 @pytest.fixture(scope="module", params=sorted(FRAMES))
 def run(request, tmp_path_factory):
-    run_dir = tmp_path_factory.mktemp(f"pictures_{request.param}")
-    return run_pipeline(compose_config(FRAMES[request.param]), run_dir)
+    return run_frame(request.param, tmp_path_factory.mktemp(f"pictures_{request.param}"))
 
 
 def _png(run, name: str) -> np.ndarray:

@@ -4,30 +4,20 @@ picture of it. One run per frame: the bundled sample (the default config) and th
 (tests/data/shapegrasp_knife: sparse confidence-filtered depth)."""
 from __future__ import annotations
 
-from pathlib import Path
-
 import cv2
 import numpy as np
 import pytest
 import trimesh
 
-from shapegrasp.api import compose_config, run_pipeline
+from support.run_frames import FRAMES, run_frame
+
 from shapegrasp.drawing import SELECTED_COLOR
 from shapegrasp.scene3d import MAX_POINTS, PNG_SIZE, point_parts, write_scene3d
-
-KNIFE = Path(__file__).resolve().parents[1] / "data" / "shapegrasp_knife"
-FRAMES = {
-    "sample": [],
-    "knife": ["scene=rgbd", f"scene.rgb={KNIFE / 'knife_rgb.png'}", f"scene.depth={KNIFE / 'knife_depth.npy'}",
-              f"scene.camera={KNIFE / 'camera.json'}", f"scene.confidence={KNIFE / 'knife_confidence.png'}",
-              "scene.in_points=[[400,230],[700,220]]", "object=knife", "task=cut"],
-}
 
 
 @pytest.fixture(scope="module", params=sorted(FRAMES))
 def run(request, tmp_path_factory):
-    run_dir = tmp_path_factory.mktemp(f"scene3d_{request.param}")
-    return run_pipeline(compose_config(FRAMES[request.param]), run_dir)
+    return run_frame(request.param, tmp_path_factory.mktemp(f"scene3d_{request.param}"))
 
 
 def _loaded(run) -> trimesh.Scene:
