@@ -1,6 +1,8 @@
 """result.json: what every artifact reports, which plugins ran, and which node was grasped.
 
-``reasoner_choice`` is the reasoner's top-ranked node; ``grasped`` the node the planner
+``decomposition.part_node_ids`` names the graph node of each part of the chosen decomposition
+(the index its candidates evidence and the graph's notes use). ``reasoner_choice`` is the
+reasoner's top-ranked node; ``grasped`` the node the planner
 planned the grasp on (a planner may fall back to the next node, e.g. when the first is
 wider than the gripper). ``selected`` is the node the run settled on (the grasped node,
 or the reasoner's choice when no planner ran) with ``differs_because`` when the two differ.
@@ -64,6 +66,12 @@ def assemble_result(pipeline: Pipeline, run: PipelineRun, components: dict[str, 
         if fields is not None:
             result.update(fields())
     result.update(selection(run.artifacts))
+    parts, graph = run.artifacts.get("parts"), run.artifacts.get("graph")
+    if parts is not None and graph is not None and isinstance(result.get("decomposition"), dict):
+        from .picture_parts import part_node_ids
+
+        # the chosen decomposition's part i is graph node part_node_ids[i] (None: a part the graph skipped)
+        result["decomposition"]["part_node_ids"] = part_node_ids(parts.parts, graph)
     result.update(grasp_pose_fields(to_jsonable(result), _plain(frames)))
     result["plugins"] = {slot: st.plugin_name for slot, st in pipeline.stages.items()}
     result["components"] = components

@@ -69,6 +69,8 @@ def test_the_chosen_decompositions_parts_carry_the_graphs_node_ids(run):
     result = json.loads((run.run_dir / "result.json").read_text())
     assert [n["id"] for n in result["nodes"]] == graph.node_ids  # result.json: the same ids
     assert result["grasp"]["node_id"] in labels
+    # result.json names each chosen part's node, so its part indices (candidates, notes) can be read
+    assert result["decomposition"]["part_node_ids"] == ids
 
 
 def test_the_other_decompositions_parts_cannot_be_taken_for_nodes(run):
