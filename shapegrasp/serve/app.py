@@ -1,7 +1,8 @@
 """The grasp service's HTTP API (FastAPI): ``POST /grasp``, ``GET /health``, docs at ``/docs``.
 
 ``POST /grasp`` takes one frame as multipart/form-data and answers what ``result.json``
-holds (plus ``request_id``, ``run_dir`` and, on request, the pictures as base64 PNGs);
+holds (plus ``request_id``, ``run_dir`` and, on request, the pictures as base64 PNGs and the 3D view as a
+base64 GLB);
 ``grasp_pose`` is the grasp as ROS ``PoseStamped`` fields in the camera frame and, with
 ``camera_to_base``, in the robot base frame. A refusal or failure answers
 ``{"error": <the CLI's one line>, "type", "stage", "status", ...}`` with a 4xx/5xx status
@@ -127,7 +128,8 @@ def create_app(settings: ServiceSettings | None = None, options: RequestOptions 
         camera_frame_id: Annotated[str | None, Form(description="frame_id of the camera pose")] = None,
         base_frame_id: Annotated[str | None, Form(description="frame_id of the base pose")] = None,
         stamp_s: Annotated[float | None, Form(description="header stamp in seconds (the frame's time)")] = None,
-        pictures: Annotated[bool, Form(description="also answer the pictures (base64 PNG)")] = False,
+        pictures: Annotated[bool, Form(description="also answer the pictures (base64 PNG) and the 3D view "
+                                                   "(scene3d_glb: base64 glTF binary)")] = False,
         mask: Annotated[UploadFile | None, File(description="optional object mask (used instead of "
                                                 "segmenting)")] = None,
         confidence: Annotated[UploadFile | None, File(description="optional depth-confidence map")] = None,
@@ -180,6 +182,9 @@ def create_app(settings: ServiceSettings | None = None, options: RequestOptions 
                 "service": {"worker_pid": answer["pid"], "worker_s": answer["worker_s"]}}
         if pictures:
             body["pictures"] = await asyncio.to_thread(_pictures, final)
+            glb = final / "scene3d.glb"
+            if glb.is_file():  # the 3D view for any glTF viewer (points, parts, plane, gripper)
+                body["scene3d_glb"] = base64.b64encode(await asyncio.to_thread(glb.read_bytes)).decode("ascii")
         return _json(200, body)
 
     async def _published(status: int, body: dict[str, Any], request_id: str, staging: Path,

@@ -92,6 +92,9 @@ def test_pictures_come_on_request_as_png(client):
     assert {"mask.png", "overlay.png"} <= set(res["pictures"])
     img = cv2.imdecode(np.frombuffer(base64.b64decode(res["pictures"]["overlay.png"]), np.uint8), cv2.IMREAD_COLOR)
     assert img is not None and img.shape[0] >= 240  # the overlay is drawn at least at the image size
+    assert "scene3d.png" in res["pictures"]
+    glb = base64.b64decode(res["scene3d_glb"])  # the 3D view, a glTF binary any viewer opens
+    assert glb[:4] == b"glTF" and len(glb) > 1000
 
 
 def test_concurrent_requests_never_share_a_run_dir(service, client):
