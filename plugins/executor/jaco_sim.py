@@ -71,7 +71,15 @@ class JacoSim(Executor):
         if not grasp.feasible and not p.attempt_infeasible:
             return ExecutionOutcome(executor="jaco_sim", attempted=False, success=False,
                                     reason="the planner marked the grasp infeasible (part wider than the gripper)")
-        planner = None
+        planner, table_z = None, None
+        if p.motion == "direct":  # the table height the robot goes by: the one its camera saw
+            from shapegrasp.sim.collision import observed_table_height
+
+            try:
+                table_z = observed_table_height(observation.depth, observation.intrinsics,
+                                                observation.camera_to_world)
+            except ValueError as exc:
+                raise InputError(f"executor jaco_sim: {exc}") from None
         if p.motion == "planned":
             from shapegrasp.sim.arm_plan import ArmPlanner, MotionConfig
 
@@ -92,7 +100,8 @@ class JacoSim(Executor):
             for rank, g in enumerate([part, *part.candidates] if planner is not None else [part], start=1):
                 name = "lift.gif" if not outcomes else f"lift_{len(outcomes) + 1}.gif"
                 out, why, plan_s = self._attempt(observation, g, simulation, planner,
-                                                 gif=self.picture_path(name) if p.gif_frames > 0 else None)
+                                                 gif=self.picture_path(name) if p.gif_frames > 0 else None,
+                                                 table_z=table_z)
                 if out is None:  # no path: the next candidate, then the next part
                     tried.append({"node_id": g.node_id, "label": g.label, "candidate": rank,
                                   "strategy": g.strategy, "reason": why, "plan_s": plan_s})
@@ -120,7 +129,7 @@ class JacoSim(Executor):
         return final
 
     def _attempt(self, observation: Observation, grasp: GraspPose, simulation: SimulationHandle,
-                 planner: Any, gif: Any) -> tuple[ExecutionOutcome | None, str, float | None]:
+                 planner: Any, gif: Any, table_z: float | None = None) -> tuple[ExecutionOutcome | None, str, float | None]:
         """One grasp-and-lift in a world rebuilt as observed (the retries start from the observed state),
         with the planning time (s); (None, why, time) when ``planner`` finds no collision-free path for it."""
         from shapegrasp.sim.arm_plan import trajectory
@@ -142,7 +151,7 @@ class JacoSim(Executor):
             if planned is None:
                 return None, why, plan_s
         try:
-            res = run_episode(simulation, T, cfg, render_frames=gif is not None, planned=planned)
+            res = run_episode(simulation, T, cfg, render_frames=gif is not None, planned=planned, table_z=table_z)
         except RuntimeError as exc:  # SAPIEN/PhysX raise RuntimeError; record, do not crash the run
             log.warning("jaco_sim: simulator error: %s", exc)
             return ExecutionOutcome(executor="jaco_sim", attempted=False, success=False,

@@ -97,12 +97,15 @@ def _neighbours_moved(world: Any, start: list[np.ndarray], details: dict[str, An
 
 
 def run_episode(handle: SimulationHandle, T_grasp: np.ndarray, cfg: EpisodeConfig,
-                render_frames: bool = True, planned: Plan | None = None) -> EpisodeResult:
+                render_frames: bool = True, planned: Plan | None = None,
+                table_z: float | None = None) -> EpisodeResult:
     """Rebuild the world of ``handle``, add the arm at home, and try the grasp ``T_grasp`` (4x4 world).
 
     ``planned``: the joint paths planned for this grasp (:class:`.arm_plan.ArmPlanner`, the grasp
     target already moved by ``grasp_depth_m``), followed as they are; without it the arm moves
-    straight in joint space from home to the pre-grasp (no collision model)."""
+    straight in joint space from home to the pre-grasp (no collision model); ``table_z``: the
+    table height the robot goes by there (the executor passes the one observed in the depth; None:
+    the simulator's own, for tests of the arm alone)."""
     from .camera import Camera, look_at
     from .scene_builder import build_world, pose_from_tuple
 
@@ -122,9 +125,10 @@ def run_episode(handle: SimulationHandle, T_grasp: np.ndarray, cfg: EpisodeConfi
     if not np.all(np.isfinite(T_grasp)):
         return EpisodeResult(False, False, "grasp pose is not finite", details={"cause": "no plan"})
     if planned is None:
-        T, notes = grasp_target(T_grasp, cfg, handle.table_top_z)
-        details["notes"] = notes
-        pl, reason = plan(jaco, T, cfg, rng, handle.table_top_z)
+        tz = handle.table_top_z if table_z is None else float(table_z)
+        T, notes = grasp_target(T_grasp, cfg, tz)
+        details.update(notes=notes, table_z=round(tz, 5))
+        pl, reason = plan(jaco, T, cfg, rng, tz)
         details["plan_s"] = round(time.perf_counter() - t0, 3)
         if pl is None:
             return EpisodeResult(False, False, reason, details={**details, "cause": "no plan"})

@@ -54,7 +54,8 @@ class GraspLiftSettings(Params):
         "planned: the arm's path is planned around the observed scene (OMPL RRTConnect home -> pre-grasp, "
         "python-fcl checks against the depth back-projected, shapegrasp/sim/arm_plan.py), and a grasp "
         "whose path cannot be planned gives way to the next candidate, then the next part; direct: "
-        "straight joint-space move from home, no collision model"))
+        "straight joint-space move from home, no collision model (the table height from the observed depth "
+        "in both)"))
     plan_time_s: float = Field(1.0, gt=0, le=30, description="time limit of one home -> pre-grasp plan, s")
     collision_voxel_m: float = Field(0.005, gt=0.002, le=0.05, description=(
         "size of the observed scene's columns (the depth back-projected, one per square of the table, "

@@ -105,6 +105,15 @@ def test_the_planned_path_goes_round_the_neighbour_and_the_lift_succeeds(tmp_pat
                           gif_frames=0, motion="direct").run(observation=obs, grasp=grasp, simulation=handle)
     assert not direct.success and direct.details["cause"] == "collision on approach", direct.reason
     assert any("clutter_0" in h for h in direct.details["approach_collision"])
+    # the straight move goes by the table the camera saw, not the simulator's own height
+    from shapegrasp.sim.collision import observed_table_height
+
+    assert direct.details["table_z"] == pytest.approx(
+        observed_table_height(obs.depth, obs.intrinsics, obs.camera_to_world), abs=1e-5)
+    nearer = obs.model_copy(update={"depth": obs.depth - 0.004})  # a camera that reads 4 mm short
+    shifted = build_plugin("executor", "jaco_sim", context=make_context(tmp_path / "d2"), hold_s=0.3,
+                           gif_frames=0, motion="direct").run(observation=nearer, grasp=grasp, simulation=handle)
+    assert shifted.details["table_z"] > handle.table_top_z + 0.002  # its table, not the simulator's
     ex = build_plugin("executor", "jaco_sim", context=make_context(tmp_path / "p"), hold_s=0.3, gif_frames=0,
                       plan_time_s=5.0)
     out = ex.run(observation=obs, grasp=grasp, simulation=handle, mask=mask)
