@@ -24,12 +24,12 @@ from ..shapes.metric import SupportFrame
 class Sampling:
     """How many candidates to draw and where (see the module docstring)."""
 
-    n_seeds: int = 6
-    cone_deg: float = 25.0
-    cone_samples: int = 4
-    closing_samples: int = 3
+    n_seeds: int  # these five: the six_dof planner's settings (SixDofSettings), set there only
+    cone_deg: float
+    cone_samples: int
+    closing_samples: int
+    side_min_height_m: float
     normal_radius_m: float = 0.012
-    side_min_height_m: float = 0.07
     side_heights: tuple[float, ...] = (0.4, 0.6, 0.8)
     side_yaw_deg: float = 30.0
     side_tilt_deg: tuple[float, ...] = (0.0, 20.0)

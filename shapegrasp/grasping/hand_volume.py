@@ -40,14 +40,14 @@ class HandGeometry:
     finger_width: float
     finger_thickness: float
     finger_spread: float
-    grasp_depth: float = 0.02
+    grasp_depth: float  # these three: the six_dof planner's settings (SixDofSettings), set there only
+    pregrasp: float
+    clearance: float
     pad_reach: float = 0.015
     pad_band: float = 0.005
     palm_gap: float = 0.07
     palm_radius: float = 0.045
     palm_length: float = 0.12
-    pregrasp: float = 0.10
-    clearance: float = 0.003
     table_clearance: float = 0.0015
     min_hits: int = 3
     contact_band: float = 0.006

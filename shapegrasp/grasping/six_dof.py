@@ -145,6 +145,20 @@ def score_candidate(scene: SceneCloud, local: np.ndarray, ap: Approach, g: HandG
     return Scored(ap, chk, terms, float(score))
 
 
+def hand_geometry(robot: RobotSpec, p: SixDofSettings) -> HandGeometry:
+    """The open hand of ``robot`` with the planner's grasp depth, pre-grasp and clearance (m)."""
+    return HandGeometry(max_opening=robot.gripper_max_width_cm / 100.0, margin=robot.grasp_margin_cm / 100.0,
+                        finger_width=robot.finger_width_cm / 100.0, finger_thickness=robot.finger_thickness_cm / 100.0,
+                        finger_spread=robot.finger_spread_cm / 100.0, grasp_depth=p.grasp_depth_cm / 100.0,
+                        pregrasp=p.pregrasp_cm / 100.0, clearance=p.landing_clearance_cm / 100.0)
+
+
+def sampling(p: SixDofSettings) -> Sampling:
+    """How many candidates the planner draws and where, from its settings."""
+    return Sampling(n_seeds=p.n_seeds, cone_deg=p.cone_deg, cone_samples=p.cone_samples,
+                    closing_samples=p.closing_samples, side_min_height_m=p.side_min_height_cm / 100.0)
+
+
 def plan_six_dof_grasps(observation: Observation, graph: ShapeGraph, reasoning: PartReasoning,
                         object_points: ObjectPoints, mask: ObjectMask | None, robot: RobotSpec,
                         p: SixDofSettings, reach: Reach) -> GraspPose:
@@ -155,12 +169,7 @@ def plan_six_dof_grasps(observation: Observation, graph: ShapeGraph, reasoning: 
     frame = support_frame(object_points.support_plane)
     scene = observed_scene(observation, object_points, mask, graph, frame, voxel_m=p.voxel_cm / 100.0,
                            edge_margin_px=p.neighbour_margin_px)
-    g = HandGeometry(max_opening=robot.gripper_max_width_cm / 100.0, margin=robot.grasp_margin_cm / 100.0,
-                     finger_width=robot.finger_width_cm / 100.0, finger_thickness=robot.finger_thickness_cm / 100.0,
-                     finger_spread=robot.finger_spread_cm / 100.0, grasp_depth=p.grasp_depth_cm / 100.0,
-                     pregrasp=p.pregrasp_cm / 100.0, clearance=p.landing_clearance_cm / 100.0)
-    s = Sampling(n_seeds=p.n_seeds, cone_deg=p.cone_deg, cone_samples=p.cone_samples,
-                 closing_samples=p.closing_samples, side_min_height_m=p.side_min_height_cm / 100.0)
+    g, s = hand_geometry(robot, p), sampling(p)
     order = reasoning.ranking if p.fallback_to_next else reasoning.ranking[:1]
     tried: list[dict] = []
     chosen: tuple[str, list[Scored]] | None = None

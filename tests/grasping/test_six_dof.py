@@ -7,9 +7,8 @@ from six_dof_scenes import Solid, render
 from support.plugins import build_plugin, make_context
 
 from shapegrasp.grasping.approach_samples import Approach, frame_from
-from shapegrasp.grasping.hand_volume import HandGeometry
 from shapegrasp.grasping.scene_cloud import observed_scene
-from shapegrasp.grasping.six_dof import Reach, score_candidate
+from shapegrasp.grasping.six_dof import Reach, SixDofSettings, hand_geometry, score_candidate
 from shapegrasp.plugin import robot_preset
 from shapegrasp.shapes.metric import support_frame
 
@@ -36,9 +35,7 @@ def _ranked(g):
 
 def _hand():
     r = robot_preset()
-    return HandGeometry(max_opening=r.gripper_max_width_cm / 100, margin=r.grasp_margin_cm / 100,
-                        finger_width=r.finger_width_cm / 100, finger_thickness=r.finger_thickness_cm / 100,
-                        finger_spread=r.finger_spread_cm / 100)
+    return hand_geometry(r, SixDofSettings())
 
 
 def _top_down_at(fr, xy_world, height, closing_world):
