@@ -12,6 +12,7 @@ import numpy as np
 from scipy.ndimage import find_objects
 
 from ..artifacts import CameraIntrinsics
+from .bled_depth import bled_onto_background
 from .depth_plane_settings import DepthPlaneSettings
 from .regions import colour_distance, core_sizes, segment_means
 
@@ -247,30 +248,10 @@ def grow_object(labels: np.ndarray, seeds: set[int], lab: np.ndarray, depth: np.
         box = (cols.start + int(us[0]), rows.start + int(vs[0]), cols.start + int(us[-1]), rows.start + int(vs[-1]))
         return Joined(nb, int(counts[nb]), box, seam, thinner, top_step)
 
-    boxes = find_objects(labels + 1)
+    boxes = shape.boxes if shape is not None else find_objects(labels + 1)
 
     def bleeds(nb: int) -> bool:
-        """The region is a band along the background (``background``: pixels on or below the
-        support plane) at most ``bleed_width_px`` thick, and continues it in colour: a stereo
-        camera's foreground depth bled onto the table or floor past the object's edge."""
-        if background is None:
-            return False
-        rows, cols = boxes[nb]
-        box = (slice(max(rows.start - 3, 0), rows.stop + 3), slice(max(cols.start - 3, 0), cols.stop + 3))
-        reg = labels[box] == nb
-        if 2.0 * cv2.distanceTransform(np.pad(reg.astype(np.uint8), 1), cv2.DIST_L2, 3).max() > s.bleed_width_px:
-            return False
-        bg = background[box]
-        edge = reg & ~(cv2.erode(reg.astype(np.uint8), np.ones((3, 3), np.uint8)) > 0)
-        sub = lab[box]
-        agree, contact = 0, 0
-        for dv, du in ((0, 2), (0, -2), (2, 0), (-2, 0)):  # the pixel 2 px out, across the edge
-            out = np.roll(np.roll(bg, -dv, axis=0), -du, axis=1) & edge
-            if out.any():
-                other = np.roll(np.roll(sub, -dv, axis=0), -du, axis=1)
-                contact += int(out.sum())
-                agree += int((colour_distance(sub[out], other[out], l_weight) < s.colour_tol).sum())
-        return contact >= s.bleed_contact * edge.sum() and agree >= 0.7 * contact
+        return background is not None and bled_onto_background(labels, nb, boxes[nb], background, lab, s, l_weight)
 
     while frontier:
         cur = frontier.pop()
