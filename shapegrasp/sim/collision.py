@@ -121,17 +121,14 @@ def observed_table_height(depth: np.ndarray, intrinsics: Any, camera_to_world: n
     """The table's height (world z, m) as the camera saw it: the most common height of the depth."""
     pts = observed_cloud(depth, intrinsics, camera_to_world, 0.0)
     if len(pts) == 0:
-        raise ValueError("the depth image has no valid pixel: no table to go by")
+        raise ValueError("the depth image has no valid pixel: no scene to plan in")
     return support_height(pts)
 
 
 def scene_cloud(depth: np.ndarray, intrinsics: Any, camera_to_world: np.ndarray, *, voxel_m: float = 0.01,
                 exclude: np.ndarray | None = None, table_band_m: float = 0.01) -> SceneCloud:
     """The scene as observed: the table height and the points standing above it."""
-    allpts = observed_cloud(depth, intrinsics, camera_to_world, 0.0)
-    if len(allpts) == 0:
-        raise ValueError("the depth image has no valid pixel: no scene to plan in")
-    table = support_height(allpts)
+    table = observed_table_height(depth, intrinsics, camera_to_world)
     pts = observed_cloud(depth, intrinsics, camera_to_world, 0.0, exclude)
     return SceneCloud(pts[pts[:, 2] > table + table_band_m], table, voxel_m)
 

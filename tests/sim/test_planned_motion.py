@@ -9,6 +9,7 @@ from support.plugins import build_plugin, make_context
 from support.sim_objects import box_spec, episode_config, top_down
 
 from shapegrasp.artifacts import GraspPose, ObjectMask, Observation
+from shapegrasp.errors import InputError
 from shapegrasp.sim.collision import ARM, FINGERS, HAND, TABLE, CollisionChecker, SceneCloud, scene_cloud
 from shapegrasp.sim.handle import PlacedObject, SimulationHandle
 from shapegrasp.sim.object_spec import ObjectSpec, PartSpec
@@ -114,6 +115,11 @@ def test_the_planned_path_goes_round_the_neighbour_and_the_lift_succeeds(tmp_pat
     shifted = build_plugin("executor", "jaco_sim", context=make_context(tmp_path / "d2"), hold_s=0.3,
                            gif_frames=0, motion="direct").run(observation=nearer, grasp=grasp, simulation=handle)
     assert shifted.details["table_z"] > handle.table_top_z + 0.002  # its table, not the simulator's
+    blind = obs.model_copy(update={"depth": np.full_like(obs.depth, np.nan)})  # no valid depth: one line, early
+    for motion in ("direct", "planned"):
+        ex = build_plugin("executor", "jaco_sim", context=make_context(tmp_path / f"b_{motion}"), motion=motion)
+        with pytest.raises(InputError, match=r"^executor jaco_sim.*the depth image has no valid pixel[^\n]*$"):
+            ex.run(observation=blind, grasp=grasp, simulation=handle, mask=mask)
     ex = build_plugin("executor", "jaco_sim", context=make_context(tmp_path / "p"), hold_s=0.3, gif_frames=0,
                       plan_time_s=5.0)
     out = ex.run(observation=obs, grasp=grasp, simulation=handle, mask=mask)
